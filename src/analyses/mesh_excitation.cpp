@@ -25,9 +25,11 @@ std::unique_ptr<excitation::MeshStiffness> stiffness_of(const GearMesh& m) {
       case Kind::Table:
         return excitation::tabulated_stiffness(v.theta, v.k);
       case Kind::ContactRatio:
-        // Helical pairs: the total contact ratio eps_alpha + eps_beta sets the pair count.
-        return excitation::contact_ratio_stiffness(m.stiffness, m.geometry->total_contact_ratio,
-                                                   v.harmonics);
+        // Contact-line length: the spur wave of eps_alpha averaged over a window of eps_beta
+        // mesh periods (eps_beta = 0 for spur pairs); theta refers to the mid-face section.
+        return excitation::contact_ratio_stiffness(m.stiffness,
+                                                   m.geometry->transverse_contact_ratio,
+                                                   m.geometry->overlap_ratio, v.harmonics);
     }
   } catch (const std::invalid_argument& e) {
     throw InputError("", 0, "meshes." + m.name + ".stiffness_variation", e.what());

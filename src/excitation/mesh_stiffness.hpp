@@ -38,21 +38,39 @@ std::unique_ptr<MeshStiffness> fourier_stiffness(double mean, std::vector<double
 std::unique_ptr<MeshStiffness> tabulated_stiffness(std::vector<double> theta,
                                                    std::vector<double> k);
 
-/// From the contact ratio: eps = n + f (n whole, 0 <= f < 1) tooth pairs share the load; over one
-/// period, n + 1 pairs are in contact for a fraction f of the period and n pairs for 1 - f, each
-/// pair of stiffness k_pair; the mean is k_pair * eps. The rectangular wave is returned as its
-/// Fourier series truncated at `harmonics` (the seed paper: 3), which also avoids the jumps.
-/// Theta = 0 is the start of the (n + 1)-pair zone.
+/// From the contact ratios, as the total length of the contact lines (Velex & Maatar 1996,
+/// J. Sound Vib. 191(5) 629-660; eps_alpha and eps_beta as in ISO 21771:2007).
 ///
-/// With the rectangular wave k_pair (n + [0 <= theta < 2 pi f]), the series is
-///   k(theta) = k_pair [eps + sum_{j=1..H} (2 / (j pi)) sin(j pi f) cos(j (theta - pi f))]
-///            = mean + sum_j (a_j cos j theta + b_j sin j theta),
-///   a_j = k_pair sin(2 pi j f) / (j pi),  b_j = k_pair (1 - cos(2 pi j f)) / (j pi),
-/// and the mean is exactly mean_stiffness. Requires mean_stiffness > 0, contact_ratio >= 1
-/// (below 1 the mesh loses contact) and 0 <= harmonics <= 10000.
-/// describe(): e.g. "contact ratio 1.62: 2 pairs for 62 % of the period, Fourier order 3".
-std::unique_ptr<MeshStiffness> contact_ratio_stiffness(double mean_stiffness, double contact_ratio,
-                                                       int harmonics);
+/// Spur (transverse) part: eps_alpha = n + f (n whole, 0 <= f < 1) tooth pairs share the load;
+/// over one period, n + 1 pairs are in contact for a fraction f of the period and n pairs for
+/// 1 - f, each pair of stiffness k_pair = mean_stiffness / eps_alpha:
+///   k_spur(theta) = k_pair (n + [0 <= theta < 2 pi f])            (theta mod 2 pi)
+///     = k_pair [eps_alpha + sum_j (2 / (j pi)) sin(j pi f) cos(j (theta - pi f))]
+///     = mean + sum_j (a_j cos j theta + b_j sin j theta),
+///   a_j = k_pair sin(2 pi j f) / (j pi),  b_j = k_pair (1 - cos(2 pi j f)) / (j pi).
+///
+/// Helical: the contact line of each tooth pair is inclined by beta_b in the plane of action, so
+/// the transverse sections across the face are shifted in mesh phase; from one face end to the
+/// other the shift is eps_beta periods. With the stiffness per unit contact-line length constant,
+/// k is k_spur averaged over the sections, i.e. k_spur convolved with a uniform window of width
+/// eps_beta periods. The window is CENTRED: theta is the phase of the mid-face section,
+///   k(theta) = (1 / eps_beta) int_{-eps_beta/2}^{eps_beta/2} k_spur(theta - 2 pi s) ds,
+/// so each harmonic is multiplied by the real factor sinc(pi j eps_beta) = sin(pi j eps_beta) /
+/// (pi j eps_beta) and keeps its phase:
+///   a_j -> a_j sinc(pi j eps_beta),   b_j -> b_j sinc(pi j eps_beta).
+/// The mean stays mean_stiffness; eps_beta = 0 is the spur series exactly (factor 1); a whole
+/// eps_beta gives a constant stiffness (every factor 0). Theta = 0 is the start of the
+/// (n + 1)-pair zone of the mid-face transverse section. The series is truncated at `harmonics`
+/// (the seed paper: 3), which also avoids the jumps of the spur wave.
+///
+/// Requires mean_stiffness > 0 and finite, transverse_contact_ratio >= 1 and finite (below 1 the
+/// mesh loses contact), overlap_ratio >= 0 and finite, and 0 <= harmonics <= 10000; throws
+/// std::invalid_argument naming the offending value otherwise.
+/// describe(): spur (eps_beta = 0) e.g. "contact ratio 1.62: 2 pairs for 62 % of the period,
+/// Fourier order 3"; helical e.g. "contact lines: eps_alpha 1.62, eps_beta 0.94, Fourier order 3".
+std::unique_ptr<MeshStiffness> contact_ratio_stiffness(double mean_stiffness,
+                                                       double transverse_contact_ratio,
+                                                       double overlap_ratio, int harmonics);
 
 /// Coefficients of a truncated Fourier series of the mesh stiffness [N/m].
 struct FourierCoefficients {
@@ -64,7 +82,8 @@ struct FourierCoefficients {
 };
 
 /// The coefficients used by contact_ratio_stiffness (same validation).
-FourierCoefficients contact_ratio_coefficients(double mean_stiffness, double contact_ratio,
-                                               int harmonics);
+FourierCoefficients contact_ratio_coefficients(double mean_stiffness,
+                                               double transverse_contact_ratio,
+                                               double overlap_ratio, int harmonics);
 
 }  // namespace hygear::excitation
