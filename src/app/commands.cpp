@@ -115,13 +115,14 @@ int execute(Command command, const CommonOptions& opt) {
                 dir.c_str());
     return 0;
   }
-  bool want_static =
-      command == Command::Static || (command == Command::Run && c.analyses.statics.requested);
-  bool want_modal =
-      command == Command::Modal || (command == Command::Run && c.analyses.modal.requested);
-  bool want_transient =
-      command == Command::Transient || (command == Command::Run && c.analyses.transient.requested);
-  if (command == Command::Run && !want_static && !want_modal && !want_transient)
+  AnalysisChoice run{c.analyses.statics.requested, c.analyses.modal.requested,
+                     c.analyses.transient.requested};
+  if (!opt.analyses.empty()) run = parse_analyses(opt.analyses);
+  const bool is_run = command == Command::Run;
+  bool want_static = command == Command::Static || (is_run && run.statics);
+  bool want_modal = command == Command::Modal || (is_run && run.modal);
+  bool want_transient = command == Command::Transient || (is_run && run.transient);
+  if (is_run && !want_static && !want_modal && !want_transient)
     throw InputError(c.file, 0, "analyses",
                      "the case asks for no analysis; add e.g. 'analyses: {static: {}, modal: {}}'");
   if (want_static) {
@@ -156,8 +157,52 @@ int execute(Command command, const CommonOptions& opt) {
 
 }  // namespace
 
+AnalysisChoice parse_analyses(const std::string& list) {
+  AnalysisChoice a;
+  std::string word;
+  auto take = [&] {
+    if (word == "static")
+      a.statics = true;
+    else if (word == "modal")
+      a.modal = true;
+    else if (word == "transient")
+      a.transient = true;
+    else
+      throw InputError("command line", 0, "--analyses",
+                       "unknown analysis '" + word + "' (static, modal, transient)");
+    word.clear();
+  };
+  for (char ch : list) {
+    if (ch == ',')
+      take();
+    else if (ch != ' ')
+      word += ch;
+  }
+  take();
+  return a;
+}
+
+std::vector<std::string> transient_arguments(const TransientOptions& to) {
+  std::vector<std::string> a;
+  auto number = [&](const char* flag, double v) {
+    if (v <= 0) return;
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    a.insert(a.end(), {flag, buf});
+  };
+  number("--duration", to.duration);
+  number("--revolutions", to.revolutions);
+  number("--dt", to.dt);
+  if (to.steps_per_mesh_period > 0)
+    a.insert(a.end(), {"--steps-per-mesh-period", std::to_string(to.steps_per_mesh_period)});
+  if (!to.solver.empty()) a.insert(a.end(), {"--solver", to.solver});
+  if (!to.strategy.empty()) a.insert(a.end(), {"--strategy", to.strategy});
+  return a;
+}
+
 int run_command(Command command, const CommonOptions& opt) {
   try {
+    if (command == Command::Sweep) return run_sweep(opt);
     return execute(command, opt);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << '\n';

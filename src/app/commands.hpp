@@ -14,16 +14,39 @@ struct TransientOptions {
   std::string strategy;
 };
 
+/// `hygear sweep` only.
+struct SweepOptions {
+  std::vector<std::string> parameters;  ///< --param specs
+  int jobs = 0;                         ///< parallel points; 0 = all cores
+  bool retry_failed = false;            ///< re-run points that failed before
+  bool restart = false;                 ///< discard a previous sweep in the output folder
+};
+
 struct CommonOptions {
   std::string case_path;
   std::string out_dir;  ///< empty = results/<case name>
   std::vector<std::string> overrides;
   bool quiet = false;
+  std::string analyses;  ///< run / sweep: "static,modal,transient" subset; empty = the case's
   TransientOptions transient;
+  SweepOptions sweep;
 };
 
-enum class Command { Check, Static, Modal, Transient, Run, Export };
+enum class Command { Check, Static, Modal, Transient, Run, Export, Sweep };
 
 int run_command(Command command, const CommonOptions& options);
+
+/// The analyses `run` performs: the --analyses list, else the case's analyses block. Throws
+/// InputError for an unknown name.
+struct AnalysisChoice {
+  bool statics = false, modal = false, transient = false;
+};
+AnalysisChoice parse_analyses(const std::string& list);
+
+/// The command-line form of the transient options, for child processes.
+std::vector<std::string> transient_arguments(const TransientOptions& options);
+
+/// `hygear sweep` (app/sweep_command.cpp).
+int run_sweep(const CommonOptions& options);
 
 }  // namespace hygear::app

@@ -32,27 +32,54 @@ int main(int argc, char** argv) {
       Command::Static, true);
   add("modal", "natural frequencies, mode shapes and types, modal strain energy", Command::Modal,
       true);
-  CLI::App* tr =
+  // The transient's time span, step and solver: for transient, run and sweep.
+  auto add_transient_options = [&opt](CLI::App* sub) {
+    CLI::Option* duration =
+        sub->add_option("--duration", opt.transient.duration, "simulated time [s]")
+            ->check(CLI::PositiveNumber);
+    sub->add_option("--revolutions", opt.transient.revolutions, "simulated carrier revolutions")
+        ->check(CLI::PositiveNumber)
+        ->excludes(duration);
+    CLI::Option* dt =
+        sub->add_option("--dt", opt.transient.dt, "time step [s]")->check(CLI::PositiveNumber);
+    sub->add_option("--steps-per-mesh-period", opt.transient.steps_per_mesh_period,
+                    "time steps per period of the fastest mesh (default 32)")
+        ->check(CLI::Range(4, 100000))
+        ->excludes(dt);
+    sub->add_option("--solver", opt.transient.solver, "sparse solver")
+        ->check(CLI::IsMember({"cholmod", "umfpack", "klu", "eigen"}));
+    sub->add_option("--strategy", opt.transient.strategy,
+                    "refactor the Newton matrix every step, or factor its constant part once and "
+                    "update with the low-rank mesh terms (doc/performance.md)")
+        ->check(CLI::IsMember({"refactor", "low-rank"}));
+  };
+  add_transient_options(
       add("transient", "time integration: dynamic load sharing, dynamic load factors, VTK output",
-          Command::Transient, true);
-  CLI::Option* duration = tr->add_option("--duration", opt.transient.duration, "simulated time [s]")
-                              ->check(CLI::PositiveNumber);
-  tr->add_option("--revolutions", opt.transient.revolutions, "simulated carrier revolutions")
-      ->check(CLI::PositiveNumber)
-      ->excludes(duration);
-  CLI::Option* dt =
-      tr->add_option("--dt", opt.transient.dt, "time step [s]")->check(CLI::PositiveNumber);
-  tr->add_option("--steps-per-mesh-period", opt.transient.steps_per_mesh_period,
-                 "time steps per period of the fastest mesh (default 32)")
-      ->check(CLI::Range(4, 100000))
-      ->excludes(dt);
-  tr->add_option("--solver", opt.transient.solver, "sparse solver")
-      ->check(CLI::IsMember({"cholmod", "umfpack", "klu", "eigen"}));
-  tr->add_option("--strategy", opt.transient.strategy,
-                 "refactor the Newton matrix every step, or factor its constant part once and "
-                 "update with the low-rank mesh terms (doc/performance.md)")
-      ->check(CLI::IsMember({"refactor", "low-rank"}));
-  add("run", "every analysis the case's 'analyses' block asks for", Command::Run, true);
+          Command::Transient, true));
+  auto add_analyses = [&opt](CLI::App* sub) {
+    sub->add_option("--analyses", opt.analyses,
+                    "comma list of static, modal, transient (default: the case's analyses block)");
+  };
+  CLI::App* run =
+      add("run", "every analysis the case's 'analyses' block asks for", Command::Run, true);
+  add_analyses(run);
+  add_transient_options(run);
+  CLI::App* sweep =
+      add("sweep", "run the case over a grid of parameter values, in parallel; resumable",
+          Command::Sweep, true);
+  sweep
+      ->add_option("--param", opt.sweep.parameters,
+                   "swept case value: dotted.key=start:stop:count (both ends included) or "
+                   "dotted.key=v1,v2,...; repeat for a grid (first varies slowest)")
+      ->required();
+  sweep->add_option("-j,--jobs", opt.sweep.jobs, "points run at a time (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  sweep->add_flag("--retry-failed", opt.sweep.retry_failed,
+                  "on resume, run the points that failed before again");
+  sweep->add_flag("--restart", opt.sweep.restart,
+                  "discard a previous sweep in the output folder and start over");
+  add_analyses(sweep);
+  add_transient_options(sweep);
   add("export", "write M, C, K and mesh coupling vectors in Matrix Market form", Command::Export,
       true);
   try {

@@ -8,10 +8,11 @@
 
 namespace hygear {
 
-Progress::Progress(std::string label, long total_steps, double end_time)
+Progress::Progress(std::string label, long total_steps, double end_time, std::string unit)
     : label_(std::move(label)),
       total_(total_steps),
       end_time_(end_time),
+      unit_(std::move(unit)),
       tty_(isatty(fileno(stderr)) != 0),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
@@ -30,9 +31,14 @@ void Progress::update(long step, double time) {
   last_decile_ = decile;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double left = frac > 0 ? elapsed * (1 - frac) / frac : 0;
-  std::fprintf(stderr, "%s%s %5.1f %%  t = %.6g / %.6g s  step %ld / %ld  ~%.0f s left%s",
-               tty_ ? "\r" : "", label_.c_str(), 100 * frac, time, end_time_, step, total_, left,
-               tty_ ? "   " : "\n");
+  if (end_time_ > 0)
+    std::fprintf(stderr, "%s%s %5.1f %%  t = %.6g / %.6g s  step %ld / %ld  ~%.0f s left%s",
+                 tty_ ? "\r" : "", label_.c_str(), 100 * frac, time, end_time_, step, total_, left,
+                 tty_ ? "   " : "\n");
+  else
+    std::fprintf(stderr, "%s%s %5.1f %%  %ld / %ld %s  ~%.0f s left%s", tty_ ? "\r" : "",
+                 label_.c_str(), 100 * frac, step, total_, unit_.c_str(), left,
+                 tty_ ? "   " : "\n");
   std::fflush(stderr);
 }
 
@@ -40,8 +46,12 @@ void Progress::finish(long step, double time) {
   if (log::quiet()) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "%s%s done: %ld steps to t = %.6g s in %.1f s%s\n", tty_ ? "\r" : "",
-               label_.c_str(), step, time, elapsed, tty_ ? "          " : "");
+  if (end_time_ > 0)
+    std::fprintf(stderr, "%s%s done: %ld steps to t = %.6g s in %.1f s%s\n", tty_ ? "\r" : "",
+                 label_.c_str(), step, time, elapsed, tty_ ? "          " : "");
+  else
+    std::fprintf(stderr, "%s%s done: %ld %s in %.1f s%s\n", tty_ ? "\r" : "", label_.c_str(), step,
+                 unit_.c_str(), elapsed, tty_ ? "          " : "");
 }
 
 }  // namespace hygear

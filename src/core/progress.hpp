@@ -8,7 +8,8 @@ namespace hygear {
 
 class Progress {
  public:
-  Progress(std::string label, long total_steps, double end_time);
+  /// end_time <= 0: a count of `unit` (e.g. sweep points) without simulated time.
+  Progress(std::string label, long total_steps, double end_time, std::string unit = "steps");
   void update(long step, double time);
   void finish(long step, double time);
 
@@ -16,6 +17,7 @@ class Progress {
   std::string label_;
   long total_;
   double end_time_;
+  std::string unit_;
   bool tty_;
   int last_decile_ = -1;
   std::chrono::steady_clock::time_point start_, last_;

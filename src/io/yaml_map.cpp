@@ -315,6 +315,13 @@ std::map<std::string, std::string> apply_overrides(YAML::Node& root,
       throw InputError("command line", 0, ov, "--set expects dotted.key=value");
     const std::string key = ov.substr(0, eq), value = ov.substr(eq + 1);
     const std::vector<std::string> parts = split_dots(key);
+    auto parsed_value = [&] {
+      try {
+        return YAML::Load(value);
+      } catch (const YAML::Exception& e) {
+        throw InputError("command line", 0, key, "--set value is not valid YAML: " + e.msg);
+      }
+    };
     YAML::Node cur = root;
     std::string resolved;
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -337,19 +344,19 @@ std::map<std::string, std::string> apply_overrides(YAML::Node& root,
         if (!found)
           throw InputError("command line", 0, key,
                            "--set: no list element '" + p + "' (use an index or a name)");
-        if (last) throw InputError("command line", 0, key, "--set cannot replace a list element");
+        if (last) {  // a number or word in a list (e.g. one planet's error) may be replaced
+          if (!next.IsScalar())
+            throw InputError("command line", 0, key,
+                             "--set replaces values in a list, not a whole list element");
+          cur[std::stoul(p)] = parsed_value();
+          break;
+        }
       } else {
         if (cur.IsDefined() && !cur.IsMap() && !cur.IsNull())
           throw InputError("command line", 0, key, "--set: '" + resolved + "' is not a map");
         resolved += (resolved.empty() ? "" : ".") + p;
         if (last) {
-          YAML::Node v;
-          try {
-            v = YAML::Load(value);
-          } catch (const YAML::Exception& e) {
-            throw InputError("command line", 0, key, "--set value is not valid YAML: " + e.msg);
-          }
-          cur[p] = v;
+          cur[p] = parsed_value();
           break;
         }
         next.reset(cur[p]);

@@ -14,6 +14,13 @@ std::string format_number(double v) {
   return buf;
 }
 
+std::string quote_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string q = "\"";  // RFC 4180: quoted, inner quotes doubled
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& header)
     : path_(std::move(path)), out_(path_ + ".part"), columns_(header.size()) {
   if (!out_) throw std::runtime_error("cannot write " + path_ + ".part");
@@ -38,7 +45,7 @@ void CsvWriter::row(const std::vector<std::string>& labels, const std::vector<do
   if (labels.size() + values.size() != columns_)
     throw std::logic_error("CSV row width differs from header in " + path_);
   std::size_t i = 0;
-  for (const std::string& l : labels) out_ << (i++ ? "," : "") << l;
+  for (const std::string& l : labels) out_ << (i++ ? "," : "") << quote_cell(l);
   for (double v : values) out_ << (i++ ? "," : "") << format_number(v);
   out_ << '\n';
 }

@@ -16,7 +16,8 @@ class CsvWriter {
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   void row(const std::vector<double>& values);
-  /// A row whose first cells are text (names) and the rest numbers.
+  /// A row whose first cells are text (names; quoted when they hold commas, quotes or line
+  /// breaks) and the rest numbers.
   void row(const std::vector<std::string>& labels, const std::vector<double>& values);
   void close();
 
@@ -26,6 +27,9 @@ class CsvWriter {
   std::size_t columns_;
   bool closed_ = false;
 };
+
+/// A text cell as CSV (RFC 4180 quoting when needed).
+std::string quote_cell(const std::string& text);
 
 /// Shortest round-trip decimal form of a number ("nan" for NaN).
 std::string format_number(double v);
