@@ -62,8 +62,14 @@ planetary_stages:
         - {tangential: 50.0e-6}              #   50 um tangential (typical pin-hole tolerance)
         - {}
         - {}
-    sun_planet: {damping_ratio: 0.05}        # [assumed] mesh damping ratio 5 %
-    ring_planet: {damping_ratio: 0.05}       # [assumed]
+    sun_planet:
+      damping_ratio: 0.05                    # [assumed] mesh damping ratio 5 %
+      stiffness_variation: {type: contact-ratio}  # [derived] contact-line length
+      error_amplitude: 5.0e-6                # [assumed] transmission error e_a, 5 um
+    ring_planet:
+      damping_ratio: 0.05                    # [assumed]
+      stiffness_variation: {type: contact-ratio}  # [derived]
+      error_amplitude: 5.0e-6                # [assumed]
     planet_bearing:
       radial: 2.61e9                         # [scaled] 5 MW set 2 x 3e9 N/m x 0.4347
       axial: 1.0e8                           # [assumed] CRBs carry no thrust (Nejad PL 9.1e4);
@@ -83,6 +89,8 @@ meshes:
                                              #   thrusts on the LSS
     position_angle_deg: 0                    # [assumed] line of centres H1 -> H2
     damping_ratio: 0.05                      # [assumed]
+    stiffness_variation: {type: contact-ratio}  # [derived]
+    error_amplitude: 5.0e-6                  # [assumed]
   - name: h3-h4                              # high-speed stage, middle wheel -> HSS pinion
     gears: [h3, h4]
     teeth: [88, 22]                          # [public]
@@ -95,6 +103,8 @@ meshes:
                                              #   middle shaft
     position_angle_deg: 0                    # [assumed] HSS position angle (H3 -> H4 line)
     damping_ratio: 0.05                      # [assumed]
+    stiffness_variation: {type: contact-ratio}  # [derived]
+    error_amplitude: 5.0e-6                  # [assumed]
 
 bearings:
   # radial: 5 MW GRC-scaled set (carrier 2 x 1.1e9, parallel-stage gear 2.03e9, pinion
@@ -125,3 +135,7 @@ loads:
 analyses:
   static: {revolution_steps: 72}            # sun-centre trajectory every 5 deg of the carrier
   modal: {method: dense}
+  transient:
+    duration: 1.0                           # [assumed] 36 planet mesh periods (36.5 Hz)
+    skip: 0.3                               # [assumed] start-up left out of the statistics
+    output_stride: 4                        # time series every 4th step (statistics: all)

@@ -58,8 +58,17 @@ planetary_stages:
         - {tangential: 50.0e-6}              #   50 um tangential (the paper studies position
         - {}                                 #   errors but its values carry no units)
         - {}
-    sun_planet: {damping_ratio: 0.05}        # [assumed] 5 %
-    ring_planet: {damping_ratio: 0.05}       # [assumed] 5 %
+    sun_planet:
+      damping_ratio: 0.05                    # [assumed] 5 %
+      stiffness_variation: {type: contact-ratio}  # [derived] contact-line length (eps_alpha,
+                                             #   eps_beta), doc/theory.md; the paper's 7-term
+                                             #   Fourier coefficients are not available
+      error_amplitude: 5.0e-6                # [assumed] transmission error e_a at mesh frequency,
+                                             #   5 um (the paper gives no value)
+    ring_planet:                             # as the sun-planet meshes
+      damping_ratio: 0.05
+      stiffness_variation: {type: contact-ratio}
+      error_amplitude: 5.0e-6
     planet_bearing:
       radial: 3.64e9                         # [scaled] GRC 2.61e9 x lambda
       axial: 1.40e8                          # [scaled] GRC 1.0e8 x lambda
@@ -75,6 +84,8 @@ meshes:
     hand: left                               # [GRC case, assumed]
     position_angle_deg: 0                    # [assumed] line of centres H1 -> H2
     damping_ratio: 0.05                      # [assumed]
+    stiffness_variation: {type: contact-ratio}  # [derived]
+    error_amplitude: 5.0e-6                  # [assumed] as the planet meshes
   - name: h3-h4
     gears: [h3, h4]
     teeth: [88, 22]                          # [GRC] kept
@@ -86,6 +97,8 @@ meshes:
     position_angle_deg: 0                    # [paper/assumed] HSS position angle (H3 -> H4 line of
                                              #   centres); the paper sweeps -20..340 deg
     damping_ratio: 0.05                      # [assumed]
+    stiffness_variation: {type: contact-ratio}  # [derived]
+    error_amplitude: 5.0e-6                  # [assumed] as the planet meshes
 
 bearings:                                    # [scaled] GRC case (radial, axial) x lambda
   - {name: carrier-bearing, body: carrier, radial: 1.33e9, axial: 4.00e7}
@@ -113,3 +126,7 @@ loads:
 analyses:
   static: {revolution_steps: 72}             # sun-centre trajectory every 5 deg of the carrier
   modal: {method: dense}
+  transient:                                 # seed paper Figs 6-7, 16-17
+    duration: 1.0                            # [assumed] 27 planet mesh periods (26.9 Hz)
+    skip: 0.3                                # [assumed] start-up left out of the statistics
+    output_stride: 4                         # time series every 4th step (statistics: all)

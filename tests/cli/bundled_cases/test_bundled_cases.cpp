@@ -12,12 +12,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json run_case(const std::string& name) {
+// The gearbox cases ask for a 1 s transient; 0.05 s exercises the same path in the test time.
+nlohmann::json run_case(const std::string& name, const std::string& extra = "") {
   const fs::path out =
       fs::temp_directory_path() / ("hygear-bundled-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string cmd = std::string(HYGEAR_CLI) + " run " + HYGEAR_SOURCE_DIR + "/cases/" + name +
-                          " -o " + out.string() + " --quiet > " + out.string() + ".log 2>&1";
+                          " -o " + out.string() + " --quiet " + extra + " > " + out.string() +
+                          ".log 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::ifstream in(out / "summary.json");
   REQUIRE(in.good());
@@ -47,6 +49,13 @@ void check_gearbox(const nlohmann::json& j, double input_torque) {
   CHECK(std::abs(ratio) == Approx(81.49).epsilon(1e-3));  // (1 + 99/21) 82/23 88/22
   CHECK(j["static"]["output_torque_Nm"].get<double>() ==
         Approx(-input_torque / ratio).epsilon(1e-6));
+  const auto& d = j["dynamic"];  // the case's transient: time-varying stiffness, errors
+  CHECK(d["duration_s"].get<double>() == Approx(0.05));
+  for (const char* mesh : {"sun-planet1", "ring-planet1", "h1-h2", "h3-h4"}) {
+    INFO(mesh);
+    CHECK(d["dynamic_load_factor"][mesh].get<double>() > 1.0);
+    CHECK(d["dynamic_load_factor"][mesh].get<double>() < 3.0);
+  }
   const auto& f = j["modal"]["frequencies_hz"];
   CHECK(f.size() == 36);
   CHECK(f[0].get<double>() < 1e-3);  // the free rotation of the drive train
@@ -61,14 +70,16 @@ void check_gearbox(const nlohmann::json& j, double input_torque) {
 }  // namespace
 
 TEST_CASE("the default case wtg-1.5mw runs and reports the contract keys", "[cases]") {
-  const nlohmann::json j = run_case("wtg-1.5mw");
+  const nlohmann::json j =
+      run_case("wtg-1.5mw", "--duration 0.05 --set analyses.transient.skip=0.01");
   CHECK(j["case"] == "wtg-1.5mw");
   check_gearbox(j, 880e3);
   CHECK(j["static"]["revolution"]["steps"] == 72);
 }
 
 TEST_CASE("the GRC 750 kW case runs unchanged through the same path", "[cases]") {
-  const nlohmann::json j = run_case("grc-750kw");
+  const nlohmann::json j =
+      run_case("grc-750kw", "--duration 0.05 --set analyses.transient.skip=0.01");
   CHECK(j["case"] == "grc-750kw");
   check_gearbox(j, j["static"]["input_torque_Nm"].get<double>());
 }
