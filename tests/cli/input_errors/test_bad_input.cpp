@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -470,6 +471,31 @@ TEST_CASE("a --set of a key in a map the case leaves out is accepted and not cal
   INFO("stderr: " << r.err);
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.err, !Contains("is not a map"));
+}
+
+TEST_CASE("a --set replaces one value of a per-planet list, not a whole list element",
+          "[cli][input]") {
+  TempDir dir;
+  const std::string file = write_case(dir, kBaseline);
+  const std::string out = dir / "out";
+  const CliResult r = run_cli({"static", file, "-o", out, "--quiet", "--set",
+                               "planetary_stages.ps.sun_planet.error=[0, 0, 0]", "--set",
+                               "planetary_stages.ps.sun_planet.error.1=2.0e-5"},
+                              dir);
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(read_text(out + "/summary.json"));
+  for (const auto& m : j["model"]["meshes"]) {
+    const std::string name = m["name"];
+    if (name.rfind("sun-planet", 0) == 0) {
+      INFO(name);
+      CHECK(m["error_m"].get<double>() == (name == "sun-planet2" ? 2.0e-5 : 0.0));
+    }
+  }
+  expect_input_error(
+      check_case(dir, kBaseline, {"--set", "planetary_stages.ps.planets.position_errors.0=1"}),
+      error_prefix("command line", 0, "planetary_stages.ps.planets.position_errors.0"),
+      {"not a whole list element"});
 }
 
 // ---- commands that need parts of the case ----
