@@ -1,5 +1,6 @@
 #include "analyses/transient_analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -222,6 +223,9 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   Progress progress("transient", grid.steps, grid.duration);
   long step = 0;
   int newton_total = 0;
+  long subdivided_steps = 0;  // steps retried in substeps (GeneralizedAlpha::advance)
+  int deepest_level = 0;
+  double first_subdivided_t = 0;
   double t = 0;
   bool interrupted_run = false;
   try {
@@ -233,7 +237,12 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
         break;
       }
       const double h = std::min(grid.dt, grid.duration - t);
-      newton_total += integ.step(op, t, h).newton_iterations;
+      const StepReport rep = integ.advance(op, t, h);
+      newton_total += rep.newton_iterations;
+      if (rep.substeps > 1) {
+        if (subdivided_steps++ == 0) first_subdivided_t = t;
+        deepest_level = std::max(deepest_level, rep.subdivision_level);
+      }
       t += h;
       if (!integ.u().allFinite())
         throw NumericalError("state is not finite (" + largest_motion(dofs, integ.u()) + ")");
@@ -251,6 +260,14 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   const long done_steps = interrupted_run ? step - 1 : grid.steps;
   progress.finish(done_steps, t);
   series.close();
+  if (subdivided_steps > 0) {
+    std::ostringstream msg;
+    msg << "transient: Newton did not converge in " << subdivided_steps << " of " << done_steps
+        << " steps (first at t = " << first_subdivided_t
+        << " s, e.g. contact state cycling); these steps were retried in substeps down to dt / "
+        << (1L << deepest_level) << ", outputs stay on the dt grid";
+    log::info(msg.str());
+  }
 
   // Statistics.
   nlohmann::json j;
@@ -309,6 +326,8 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   j["initial"] = s.initial;
   j["skip_s"] = s.skip;
   j["newton_iterations"] = newton_total;
+  j["subdivided_steps"] = subdivided_steps;
+  j["max_subdivision_level"] = deepest_level;
   j["factorizations"] = op.factorizations();
   j["interrupted"] = interrupted_run;
   j["static_mesh_force_N"] = f_static;

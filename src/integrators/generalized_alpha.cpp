@@ -287,4 +287,57 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
   return report;
 }
 
+// --- step subdivision -------------------------------------------------------------------------
+// A step whose Newton iterations cycle (typically a mesh closing with an approach speed: the
+// contact's damping force makes the balance discontinuous at zero deflection, so that in the
+// closed state the end-of-step deflection is negative and in the open state positive, and the
+// step has no consistent solution) is retried on a finer grid: the end of a shorter step lands
+// elsewhere on the trajectory and the closing is resolved by one of the substeps.
+
+StepReport GeneralizedAlpha::advance(SecondOrderOperator& op, double t, double h, int max_levels) {
+  if (max_levels < 0) {
+    throw std::invalid_argument("GeneralizedAlpha::advance needs max_levels >= 0, got " +
+                                std::to_string(max_levels));
+  }
+  try {
+    return step(op, t, h);  // the common case: exactly step()
+  } catch (const NumericalError& full) {
+    if (max_levels == 0) throw;
+    const Vec u0 = u_, v0 = v_, a0 = a_;
+    StepReport report;
+    report.substeps = 0;
+    std::string failure;
+    const double half = 0.5 * h;
+    if (advance_subdivided(op, t, half, 1, max_levels, report, &failure) &&
+        advance_subdivided(op, t + half, half, 1, max_levels, report, &failure)) {
+      return report;
+    }
+    u_ = u0, v_ = v0, a_ = a0;
+    throw NumericalError(std::string(full.what()) + "; retried in substeps down to h / " +
+                         std::to_string(1L << max_levels) + ", still failing: " + failure);
+  }
+}
+
+bool GeneralizedAlpha::advance_subdivided(SecondOrderOperator& op, double t, double h, int level,
+                                          int max_levels, StepReport& report,
+                                          std::string* failure) {
+  try {
+    const StepReport r = step(op, t, h);
+    report.newton_iterations += r.newton_iterations;
+    report.residual_norm = r.residual_norm;
+    report.correction_norm = r.correction_norm;
+    report.substeps += 1;
+    report.subdivision_level = std::max(report.subdivision_level, level);
+    return true;
+  } catch (const NumericalError& e) {
+    if (level >= max_levels) {
+      *failure = e.what();
+      return false;
+    }
+  }
+  const double half = 0.5 * h;
+  return advance_subdivided(op, t, half, level + 1, max_levels, report, failure) &&
+         advance_subdivided(op, t + half, half, level + 1, max_levels, report, failure);
+}
+
 }  // namespace hygear

@@ -56,7 +56,12 @@ struct StepReport {
   double residual_norm = 0;    ///< ||r|| at the last iterate evaluated (for a linear operator:
                                ///< the predictor residual, which one correction removes)
   double correction_norm = 0;  ///< last ||delta|| / max(||a_{n+1}||, ||a_n||, DBL_MIN)
+  int substeps = 1;            ///< advance(): accepted substeps (1: the step was not subdivided)
+  int subdivision_level = 0;   ///< advance(): deepest level used, the finest substep h / 2^level
 };
+
+/// advance() halves a failing step at most this many times: substeps down to h / 64.
+constexpr int kMaxSubdivisionLevels = 6;
 
 class GeneralizedAlpha {
  public:
@@ -76,6 +81,19 @@ class GeneralizedAlpha {
   /// the state is not set (initialize() / set_state()) or its size differs from op.size().
   StepReport step(SecondOrderOperator& op, double t, double h);
 
+  /// Advances from t to t + h like step(), retrying a failed step by subdivision: when step()
+  /// throws NumericalError (e.g. Newton cycling between contact states), the interval is covered
+  /// by two half steps, each of which is halved again if it fails, down to substeps of
+  /// h / 2^max_levels. The substeps end exactly where the halves of the interval end, so the
+  /// state after advance() is the state at t + h. newton_iterations sums the accepted substeps;
+  /// residual_norm and correction_norm are those of the last substep. A step that step()
+  /// accepts is taken exactly as by step() (bitwise the same state). When a substep of h /
+  /// 2^max_levels still fails, the state is restored to that at t and NumericalError is thrown
+  /// with the message of the failed full step plus where the finest substep failed. Throws as
+  /// step() for invalid arguments, and std::invalid_argument for max_levels < 0.
+  StepReport advance(SecondOrderOperator& op, double t, double h,
+                     int max_levels = kMaxSubdivisionLevels);
+
   const Vec& u() const { return u_; }
   const Vec& v() const { return v_; }
   const Vec& a() const { return a_; }
@@ -86,6 +104,12 @@ class GeneralizedAlpha {
 
  private:
   IntegratorParameters p_;
+  /// advance() on [t, t + h] at subdivision depth `level`; accumulates into `report`. Returns
+  /// false (state at the failed substep's start, message in *failure) when a substep at
+  /// max_levels fails.
+  bool advance_subdivided(SecondOrderOperator& op, double t, double h, int level, int max_levels,
+                          StepReport& report, std::string* failure);
+
   NewtonSettings newton_;
   Vec u_, v_, a_;
 };

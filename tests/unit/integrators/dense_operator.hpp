@@ -1,10 +1,12 @@
 #pragma once
 // Small dense SecondOrderOperator implementations for the integrator tests:
-//   M a + C v + s(t) K u + sum_c k_c max(u_i - g_c, 0) + sum_d k3_d u_j^3 - f(t) = 0,
+//   M a + C v + s(t) K u + sum_c [u_i > g_c] (k_c (u_i - g_c) + c_c v_i) + sum_d k3_d u_j^3
+//     - f(t) = 0,
 // s(t) an optional stiffness factor (time-varying stiffness), the first sum unilateral
-// "contact" springs that act once u_i exceeds the gap g_c, the second hardening (Duffing)
-// springs. The Newton matrix is assembled densely and
-// factored by partial-pivoting LU; counters record how the integrator uses the operator.
+// "contact" springs (with optional dampers, active in contact only, as the gear meshes) that act
+// once u_i exceeds the gap g_c, the second hardening (Duffing) springs. The Newton matrix is
+// assembled densely and factored by partial-pivoting LU; counters record how the integrator uses
+// the operator.
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -21,7 +23,7 @@ class DenseOperator : public SecondOrderOperator {
  public:
   struct Contact {
     int dof;
-    double stiffness, gap;
+    double stiffness, gap, damping;
   };
 
   DenseOperator(Mat M, Mat C, Mat K) : M_(std::move(M)), C_(std::move(C)), K_(std::move(K)) {}
@@ -30,8 +32,8 @@ class DenseOperator : public SecondOrderOperator {
   void set_stiffness_factor(std::function<double(double)> f) { factor_ = std::move(f); }
   /// External force f(t) (enters F with a minus sign).
   void set_load(std::function<Vec(double)> f) { load_ = std::move(f); }
-  void add_contact(int dof, double stiffness, double gap) {
-    contacts_.push_back({dof, stiffness, gap});
+  void add_contact(int dof, double stiffness, double gap, double damping = 0) {
+    contacts_.push_back({dof, stiffness, gap, damping});
   }
   void add_cubic_spring(int dof, double k3) { cubics_.push_back({dof, k3}); }
 
@@ -45,7 +47,9 @@ class DenseOperator : public SecondOrderOperator {
     ++residual_calls;
     r = M_ * a + C_ * v + factor(t) * (K_ * u);
     if (load_) r -= load_(t);
-    for (const Contact& c : contacts_) r[c.dof] += c.stiffness * std::max(u[c.dof] - c.gap, 0.0);
+    for (const Contact& c : contacts_) {
+      if (u[c.dof] > c.gap) r[c.dof] += c.stiffness * (u[c.dof] - c.gap) + c.damping * v[c.dof];
+    }
     for (const Cubic& c : cubics_) r[c.dof] += c.k3 * u[c.dof] * u[c.dof] * u[c.dof];
   }
 
@@ -53,12 +57,12 @@ class DenseOperator : public SecondOrderOperator {
     ++jacobian_calls;
     last_jacobian_time = t;
     last_coefficients = {m, c, k};
-    Mat Kt = factor(t) * K_;
+    Mat Kt = factor(t) * K_, Ct = C_;
     for (const Contact& ct : contacts_) {
-      if (u[ct.dof] > ct.gap) Kt(ct.dof, ct.dof) += ct.stiffness;
+      if (u[ct.dof] > ct.gap) Kt(ct.dof, ct.dof) += ct.stiffness, Ct(ct.dof, ct.dof) += ct.damping;
     }
     for (const Cubic& cu : cubics_) Kt(cu.dof, cu.dof) += 3 * cu.k3 * u[cu.dof] * u[cu.dof];
-    lu_.compute(jacobian_scale * (m * M_ + c * C_ + k * Kt));
+    lu_.compute(jacobian_scale * (m * M_ + c * Ct + k * Kt));
   }
 
   Vec solve(const Vec& b) override {

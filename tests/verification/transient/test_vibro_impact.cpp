@@ -1,0 +1,143 @@
+// Requirements for the transient analysis with contact loss (vibro-impact) on a single gear pair
+// whose transmission error exceeds the static deflection (k e0 / F0 = 1.5 ... 3), so that the
+// mesh separates and re-closes every mesh period:
+//  - at 32 steps per mesh period, Newton fails on some re-closing steps (the damping force of the
+//    closed mesh pushes the end of the step back out of contact: the step has no consistent
+//    contact state); the run still completes because those steps are retried in substeps
+//    (GeneralizedAlpha::advance), and the summary counts them;
+//  - the dynamic load factor changes by less than 2 % when dt is halved;
+//  - contact loss is honoured: the mesh force is zero whenever the mesh deflection is <= 0.
+#include <unistd.h>
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analyses/transient_analysis.hpp"
+#include "core/log.hpp"
+#include "support/case_text.hpp"
+
+using namespace hygear;
+
+namespace {
+
+constexpr double kStiffness = 1e8, kMeq = 1013.0, kTorque = 1000.0, kZeta = 0.1;
+constexpr double kRatio = 0.8;  // mesh frequency / natural frequency
+const double kRb1 = 0.05 * std::cos(20 * M_PI / 180), kRb2 = 0.1 * std::cos(20 * M_PI / 180);
+
+// As tests/verification/transient/test_single_pair.cpp: m_eq = 1013 kg, k = 1e8 N/m (50 Hz).
+std::string pair_case(double error_ratio) {
+  const double wn = std::sqrt(kStiffness / kMeq);
+  const double omega_pinion = kRatio * wn / 20;  // mesh frequency Z1 w1 = r wn
+  const double f0 = kTorque / kRb1;
+  std::ostringstream y;
+  y.precision(12);
+  y << "name: impact\nmodel: {dof_set: torsional}\nbodies:\n"
+    << "  - {name: pinion, mass: 10, inertia: " << 2 * kMeq * kRb1 * kRb1 << "}\n"
+    << "  - {name: wheel, mass: 20, inertia: " << 2 * kMeq * kRb2 * kRb2 << "}\n"
+    << "meshes:\n  - {name: mesh, gears: [pinion, wheel], teeth: [20, 40], normal_module: 0.005,"
+    << " face_width: 0.05, stiffness: " << kStiffness << ", damping_ratio: " << kZeta
+    << ", error_amplitude: " << error_ratio * f0 / kStiffness << "}\n"
+    << "loads:\n  input: {body: pinion, torque: " << kTorque
+    << ", speed_rpm: " << omega_pinion * 60 / (2 * M_PI) << "}\n  output: {body: wheel}\n";
+  return y.str();
+}
+
+struct Result {
+  nlohmann::json summary;
+  std::vector<double> force, deflection;  // every step
+};
+
+Result run(double error_ratio, int steps_per_mesh_period) {
+  static std::atomic<int> counter{0};
+  log::set_quiet(true);
+  io::Case c = test::case_from_yaml(pair_case(error_ratio));
+  GearSystem system(std::move(c.model));
+  TransientSettings s;
+  const double mesh_period = 2 * M_PI / (kRatio * std::sqrt(kStiffness / kMeq));  // 25 ms
+  s.dt = mesh_period / steps_per_mesh_period;
+  s.duration = 16 * steps_per_mesh_period * s.dt;  // 16 mesh periods
+  s.skip = 12 * steps_per_mesh_period * s.dt;      // the last four mesh periods
+  s.output_stride = 1;
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("hygear-impact-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::create_directories(dir);
+  Result r;
+  r.summary = run_transient_analysis(system, s, dir.string());
+  std::ifstream csv(dir / "transient_time_series.csv");
+  std::string line;
+  std::getline(csv, line);
+  REQUIRE(line == "time_s,F_mesh_N,Kv_mesh,dte_mesh_m");
+  while (std::getline(csv, line)) {
+    double t, f, kv, d;
+    char c1, c2, c3;
+    std::istringstream row(line);
+    REQUIRE(row >> t >> c1 >> f >> c2 >> kv >> c3 >> d);
+    r.force.push_back(f);
+    r.deflection.push_back(d);
+  }
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+double dlf(const Result& r) {
+  return r.summary["dynamic_load_factor"]["mesh"].get<double>();
+}
+
+void check_contact_loss_honoured(const Result& r) {
+  int separated = 0, force_across_gap = 0;
+  for (std::size_t i = 0; i < r.force.size(); ++i) {
+    if (r.deflection[i] > 0) continue;
+    ++separated;
+    if (r.force[i] != 0) ++force_across_gap;
+  }
+  CHECK(separated > 0);  // the mesh does separate
+  CHECK(force_across_gap == 0);
+}
+
+}  // namespace
+
+TEST_CASE("vibro-impact: steps on which Newton cycles are subdivided and the run completes",
+          "[transient][contact]") {
+  long subdivided = 0;
+  for (double error_ratio : {1.5, 2.0, 3.0}) {
+    INFO("k e0 / F0 = " << error_ratio);
+    const Result r = run(error_ratio, 32);
+    const nlohmann::json& j = r.summary;
+    CHECK(j["steps"].get<long>() == 16 * 32);
+    CHECK(r.force.size() == 16 * 32 + 1);  // outputs on the dt grid, substeps not written
+    CHECK(j["max_subdivision_level"].get<int>() >= (j["subdivided_steps"].get<long>() > 0 ? 1 : 0));
+    CHECK(j["max_subdivision_level"].get<int>() <= 6);
+    subdivided += j["subdivided_steps"].get<long>();
+    CHECK(dlf(r) > 2);  // the impacts dominate the response
+    check_contact_loss_honoured(r);
+  }
+  // Without subdivision these runs stopped with "Newton did not converge" (exit 3).
+  CHECK(subdivided >= 1);
+}
+
+TEST_CASE("vibro-impact: the dynamic load factor converges when dt is halved",
+          "[transient][contact]") {
+  const Result coarse = run(2.0, 32), fine = run(2.0, 64);
+  INFO("DLF " << dlf(coarse) << " (32 steps per mesh period), " << dlf(fine) << " (64)");
+  CHECK(coarse.summary["subdivided_steps"].get<long>() >= 1);
+  CHECK(dlf(fine) == Approx(dlf(coarse)).epsilon(0.02));
+  check_contact_loss_honoured(fine);
+}
+
+// Known limitation, hidden from ctest (run with `test_verification_transient "[.limitation]"`):
+// the contact law F = [delta > 0] (k delta + c delta') lets the damper pull (F < 0) while a
+// separating mesh still has delta > 0. About -0.4 F0 here.
+TEST_CASE("vibro-impact: the mesh force is never tensile", "[.limitation][transient][contact]") {
+  const Result r = run(2.0, 64);
+  const double f0 = r.summary["static_mesh_force_N"][0].get<double>();
+  double f_min = INFINITY;
+  for (double f : r.force) f_min = std::min(f_min, f);
+  INFO("min F = " << f_min << " N, static force " << f0 << " N");
+  CHECK(f_min >= 0);
+}
