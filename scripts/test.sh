@@ -23,6 +23,8 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHYGEAR_SANITIZE=ON -DHYGEAR_WERROR=OFF \
     > build-asan.cmake.log 2>&1 || { cat build-asan.cmake.log; exit 1; }
   cmake --build build-asan -j "$(nproc)"
+  # The reduced paper studies (label "study") ran in the release pass; here they would take
+  # far longer and add no coverage beyond the CLI tests (the same code paths, in Python).
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --output-on-failure -j "$(nproc)")
+    ctest --output-on-failure -j "$(nproc)" -LE study)
 fi

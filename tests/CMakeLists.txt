@@ -35,3 +35,7 @@ foreach(kind unit verification cli)
   endforeach()
 endforeach()
 add_subdirectory(benchmarks)  # benchmarks: built, not registered with ctest
+# The paper's studies, reduced (label "study"; Debian's python3 with matplotlib).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
+  add_subdirectory(studies)
+endif()
