@@ -92,7 +92,8 @@ Configuration GearOperator::configuration(double t) const {
 }
 
 std::vector<GearOperator::MeshPoint> GearOperator::mesh_points(
-    double t, const Vec& u, const Configuration& config, std::vector<MeshCoupling>& mcs) const {
+    double t, const Vec& u, const Vec& v, const Configuration& config,
+    std::vector<MeshCoupling>& mcs) const {
   const Model& model = system_.model();
   mcs = system_.assembler().mesh_couplings(config);
   const std::vector<double> rot = body_rotations(t);
@@ -105,28 +106,28 @@ std::vector<GearOperator::MeshPoint> GearOperator::mesh_points(
     p.error =
         x.error.value(theta) + mesh_position_error(model, static_cast<int>(m), mcs[m], config, rot);
     p.deflection = -p.error;
-    for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i)
+    for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i) {
       p.deflection += mcs[m].g(i) * u(mcs[m].dofs[i]);
-    p.contact = !(options_.contact_loss && model.meshes[m].contact_loss) || p.deflection > 0;
+      p.rate += mcs[m].g(i) * v(mcs[m].dofs[i]);
+    }
+    p.damping = system_.assembler().mesh_damping(static_cast<int>(m), mcs[m]) * p.stiffness /
+                model.meshes[m].stiffness;
+    const bool may_separate = options_.contact_loss && model.meshes[m].contact_loss;
+    p.contact =
+        !may_separate || (p.deflection > 0 && p.stiffness * p.deflection + p.damping * p.rate > 0);
   }
   return out;
 }
 
 MeshState GearOperator::mesh_state(double t, const Vec& u, const Vec& v) const {
-  const Model& model = system_.model();
   std::vector<MeshCoupling> mcs;
-  const std::vector<MeshPoint> pts = mesh_points(t, u, configuration(t), mcs);
+  const std::vector<MeshPoint> pts = mesh_points(t, u, v, configuration(t), mcs);
   MeshState s;
-  for (std::size_t m = 0; m < mcs.size(); ++m) {
-    const MeshPoint& p = pts[m];
-    double dv = 0;
-    for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i) dv += mcs[m].g(i) * v(mcs[m].dofs[i]);
-    const double c = system_.assembler().mesh_damping(static_cast<int>(m), mcs[m]) * p.stiffness /
-                     model.meshes[m].stiffness;
+  for (const MeshPoint& p : pts) {
     s.stiffness.push_back(p.stiffness);
     s.deflection.push_back(p.deflection);
     s.in_contact.push_back(p.contact);
-    s.force.push_back(p.contact ? p.stiffness * p.deflection + c * dv : 0.0);
+    s.force.push_back(p.force());
   }
   return s;
 }
@@ -136,7 +137,7 @@ GearOperator::BearingForces GearOperator::bearing_forces(double t, const Vec& u,
   BearingForces out;
   const DofMap& dofs = system_.dofs();
   const Configuration config = configuration(t);
-  for (const Element& e : elements_at(t, u, nullptr)) {
+  for (const Element& e : elements_at(t, u, v, nullptr)) {
     if (e.kind != ElementKind::Bearing) continue;
     const int body = system_.model().bearings[e.source].body;
     const Mat3 frame = body_frame(system_.model(), body, config);
@@ -156,11 +157,11 @@ GearOperator::BearingForces GearOperator::bearing_forces(double t, const Vec& u,
   return out;
 }
 
-std::vector<Element> GearOperator::elements_at(double t, const Vec& u, Vec* f) const {
+std::vector<Element> GearOperator::elements_at(double t, const Vec& u, const Vec& v, Vec* f) const {
   const Model& model = system_.model();
   const Configuration config = configuration(t);
   std::vector<MeshCoupling> mcs;
-  const std::vector<MeshPoint> pts = mesh_points(t, u, config, mcs);
+  const std::vector<MeshPoint> pts = mesh_points(t, u, v, config, mcs);
   std::vector<double> factor(mcs.size());
   if (f) {
     *f = drag_;
@@ -180,25 +181,26 @@ std::vector<Element> GearOperator::elements_at(double t, const Vec& u, Vec* f) c
   return system_.assembler().elements(config, factor);
 }
 
-void GearOperator::assemble(double t, const Vec& u, SpMat& K, SpMat& C, Vec& f) const {
+void GearOperator::assemble(double t, const Vec& u, const Vec& v, SpMat& K, SpMat& C,
+                            Vec& f) const {
   const int out = system_.rotation_dof(system_.model().loads.output->body);
-  system_.assembler().assemble(elements_at(t, u, &f), K, &C);
+  system_.assembler().assemble(elements_at(t, u, v, &f), K, &C);
   if (out >= 0 && output_slope_ != 0) C.coeffRef(out, out) += output_slope_;
 }
 
 void GearOperator::residual(double t, const Vec& u, const Vec& v, const Vec& a, Vec& r) {
   SpMat K, C;
   Vec f;
-  assemble(t, u, K, C, f);
+  assemble(t, u, v, K, C, f);
   r = system_.assembler().mass() * a + C * v + K * u - f;
 }
 
-void GearOperator::prepare_jacobian(double t, const Vec& u, const Vec&, double m, double c,
+void GearOperator::prepare_jacobian(double t, const Vec& u, const Vec& v, double m, double c,
                                     double k) {
-  if (low_rank_) return prepare_low_rank(t, u, m, c, k);
+  if (low_rank_) return prepare_low_rank(t, u, v, m, c, k);
   SpMat K, C;
   Vec f;
-  assemble(t, u, K, C, f);
+  assemble(t, u, v, K, C, f);
   const SpMat J = m * system_.assembler().mass() + c * C + k * K;
   try {
     if (!analysed_) solver_->analyze_pattern(J), analysed_ = true;
@@ -210,7 +212,8 @@ void GearOperator::prepare_jacobian(double t, const Vec& u, const Vec&, double m
   }
 }
 
-void GearOperator::prepare_low_rank(double t, const Vec& u, double m, double c, double k) {
+void GearOperator::prepare_low_rank(double t, const Vec& u, const Vec& v, double m, double c,
+                                    double k) {
   prepared_t_ = t;
   if (!base_valid_ || m != base_m_ || c != base_c_ || k != base_k_) {
     base_valid_ = false;
@@ -226,7 +229,7 @@ void GearOperator::prepare_low_rank(double t, const Vec& u, double m, double c, 
     low_rank_->set_base(*solver_);
     base_valid_ = true, base_m_ = m, base_c_ = c, base_k_ = k;
   }
-  const std::vector<Element> els = elements_at(t, u, nullptr);
+  const std::vector<Element> els = elements_at(t, u, v, nullptr);
   const double beta = system_.model().options.rayleigh_beta;
   low_rank_->clear();
   for (std::size_t i = 0; i < els.size(); ++i) {

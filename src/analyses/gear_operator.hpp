@@ -70,20 +70,24 @@ class GearOperator : public SecondOrderOperator {
   std::vector<double> body_rotations(double t) const;
 
  private:
-  /// One mesh at (t, u): k(theta), total error e, deflection g.q - e, contact state.
+  /// One mesh at (t, u, v): k(theta), total error e, deflection d = g.q - e, its rate g.v,
+  /// damping c(t), and the contact state: with contact loss the mesh pushes only, F =
+  /// max(0, k d + c d') while d > 0, and F = 0 when d <= 0.
   struct MeshPoint {
-    double stiffness = 0, error = 0, deflection = 0;
+    double stiffness = 0, error = 0, deflection = 0, rate = 0, damping = 0;
     bool contact = true;
+    double force() const { return contact ? stiffness * deflection + damping * rate : 0.0; }
   };
-  /// Evaluates every mesh at (t, u); fills mcs with the couplings at config.
-  std::vector<MeshPoint> mesh_points(double t, const Vec& u, const Configuration& config,
+  /// Evaluates every mesh at (t, u, v); fills mcs with the couplings at config.
+  std::vector<MeshPoint> mesh_points(double t, const Vec& u, const Vec& v,
+                                     const Configuration& config,
                                      std::vector<MeshCoupling>& mcs) const;
-  // Assembles K, C at (t, u) with the contact state of u, and the load vector.
-  void assemble(double t, const Vec& u, SpMat& K, SpMat& C, Vec& f) const;
-  // Elements at (t, u) with the mesh factors of u's contact state; adds the error loads to f
-  // when f is not null.
-  std::vector<Element> elements_at(double t, const Vec& u, Vec* f) const;
-  void prepare_low_rank(double t, const Vec& u, double m, double c, double k);
+  // Assembles K, C at (t, u, v) with its contact state, and the load vector.
+  void assemble(double t, const Vec& u, const Vec& v, SpMat& K, SpMat& C, Vec& f) const;
+  // Elements at (t, u, v) with the mesh factors of its contact state; adds the error loads to
+  // f when f is not null.
+  std::vector<Element> elements_at(double t, const Vec& u, const Vec& v, Vec* f) const;
+  void prepare_low_rank(double t, const Vec& u, const Vec& v, double m, double c, double k);
 
   const GearSystem& system_;
   GearOperatorOptions options_;

@@ -130,10 +130,9 @@ TEST_CASE("vibro-impact: the dynamic load factor converges when dt is halved",
   check_contact_loss_honoured(fine);
 }
 
-// Known limitation, hidden from ctest (run with `test_verification_transient "[.limitation]"`):
-// the contact law F = [delta > 0] (k delta + c delta') lets the damper pull (F < 0) while a
-// separating mesh still has delta > 0. About -0.4 F0 here.
-TEST_CASE("vibro-impact: the mesh force is never tensile", "[.limitation][transient][contact]") {
+// The contact law F = max(0, k delta + c delta') for delta > 0 (else 0): a separating mesh's
+// damper cannot pull. (With F = [delta > 0] (k delta + c delta') it pulled to about -0.4 F0.)
+TEST_CASE("vibro-impact: the mesh force is never tensile", "[transient][contact]") {
   const Result r = run(2.0, 64);
   const double f0 = r.summary["static_mesh_force_N"][0].get<double>();
   double f_min = INFINITY;
