@@ -50,6 +50,13 @@ TimeGrid time_grid(const GearSystem& system, const GearOperator& op, const Trans
                        "give duration: there is no carrier to count revolutions of");
     g.duration = s.revolutions * 2 * kPi / wc;
   }
+  if (s.skip >= g.duration) {
+    std::ostringstream msg;
+    msg << "the start-up time left out of the statistics (" << s.skip
+        << " s) must be shorter than the simulated time (" << g.duration
+        << " s); shorten skip or lengthen the run";
+    throw InputError(model.source_file, 0, "analyses.transient.skip", msg.str());
+  }
   g.steps = static_cast<long>(std::ceil(g.duration / g.dt - 1e-9));
   if (g.steps > 50000000)
     throw InputError(model.source_file, 0, "analyses.transient",
@@ -176,6 +183,9 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
 
   auto record = [&](long step, double t) {
     const MeshState ms = op.mesh_state(t, integ.u(), integ.v());
+    for (std::size_t m = 0; m < nm; ++m)
+      if (!std::isfinite(ms.force[m]))
+        throw NumericalError("force of mesh " + model.meshes[m].name + " is not finite");
     for (PeriodMaxima& p : periods) p.add(t, ms.force);
     if (t >= s.skip)
       for (std::size_t m = 0; m < nm; ++m) force_max[m] = std::max(force_max[m], ms.force[m]);

@@ -106,3 +106,32 @@ TEST_CASE("bearing forces balance the mesh force of a supported pair", "[cli][tr
   CHECK(column("Fr_bp_N") == Approx(f).epsilon(1e-6));
   CHECK(column("Fr_bw_N") == Approx(f).epsilon(1e-6));
 }
+
+TEST_CASE("a start-up time as long as the run is an input error naming analyses.transient.skip",
+          "[cli][transient]") {
+  TempDir dir;
+  const std::string file = dir / "case.yaml";
+  write_text(file, pair_case(""));
+  const CliResult r = run_cli({"transient", file, "-o", dir / "out", "--duration", "0.02",
+                               "--quiet", "--set", "analyses.transient.skip=0.02"},
+                              dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("key 'analyses.transient.skip'"));
+  CHECK_FALSE(fs::exists(dir / "out/summary.json"));
+}
+
+TEST_CASE("an overflowing mesh force stops the run even while the state is still finite",
+          "[cli][transient]") {
+  TempDir dir;
+  // 1e308 N m from t = 5 ms: the displacements stay below DBL_MAX for a few steps, the mesh
+  // force k (g.q - e) does not.
+  write_text(dir / "torque.csv", "time_s,torque_Nm\n0,1000\n0.004,1000\n0.005,1e308\n1,1e308\n");
+  const std::string file = dir / "case.yaml";
+  write_text(file, pair_case(", csv: torque.csv"));
+  const CliResult r =
+      run_cli({"transient", file, "-o", dir / "out", "--duration", "0.01", "--quiet"}, dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 3);
+  CHECK_THAT(r.err, Catch::Contains("force of mesh mesh is not finite"));
+  CHECK_FALSE(fs::exists(dir / "out/summary.json"));
+}
