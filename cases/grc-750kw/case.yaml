@@ -74,6 +74,7 @@ planetary_stages:
       radial: 2.61e9                         # [scaled] 5 MW set 2 x 3e9 N/m x 0.4347
       axial: 1.0e8                           # [assumed] CRBs carry no thrust (Nejad PL 9.1e4);
                                              #   planets located by the carrier cheeks
+      damping: {radial: 2.0e4, axial: 3.8e3}  # [assumed] 2 % of critical: 2 (0.02) sqrt(k m_planet)
 
 meshes:
   - name: h1-h2                              # intermediate stage, LSS wheel -> middle pinion
@@ -110,11 +111,12 @@ bearings:
   # radial: 5 MW GRC-scaled set (carrier 2 x 1.1e9, parallel-stage gear 2.03e9, pinion
   # 1.023e9 N/m) x 0.4347. axial: sum of the Nejad et al. 2016 table's axial values on the
   # matching shaft x 0.4347. No torsional support: the train turns freely between the loads.
-  - {name: carrier-bearing, body: carrier, radial: 9.56e8, axial: 2.87e7}  # [scaled] PLC-A+B 6.6e7
-  - {name: h1-bearing, body: h1, radial: 8.82e8, axial: 3.96e7}  # [scaled] IMS-PLC-A+B 9.1e7
-  - {name: h2-bearing, body: h2, radial: 4.45e8, axial: 3.30e7}  # [scaled] (IMS-A+B+C 1.52e8)/2
-  - {name: h3-bearing, body: h3, radial: 8.82e8, axial: 3.30e7}  # [scaled] (IMS-A+B+C 1.52e8)/2
-  - {name: h4-bearing, body: h4, radial: 4.45e8, axial: 1.20e8}  # [scaled] HS-A+B+C 2.77e8
+  # damping [assumed]: 2 % of critical on the body's own mass, c = 2 (0.02) sqrt(k m)
+  - {name: carrier-bearing, body: carrier, radial: 9.56e8, axial: 2.87e7, damping: {radial: 4.2e4, axial: 7.4e3}}  # [scaled] PLC-A+B 6.6e7
+  - {name: h1-bearing, body: h1, radial: 8.82e8, axial: 3.96e7, damping: {radial: 2.7e4, axial: 5.6e3}}  # [scaled] IMS-PLC-A+B 9.1e7
+  - {name: h2-bearing, body: h2, radial: 4.45e8, axial: 3.30e7, damping: {radial: 5.7e3, axial: 1.5e3}}  # [scaled] (IMS-A+B+C 1.52e8)/2
+  - {name: h3-bearing, body: h3, radial: 8.82e8, axial: 3.30e7, damping: {radial: 1.5e4, axial: 2.9e3}}  # [scaled] (IMS-A+B+C 1.52e8)/2
+  - {name: h4-bearing, body: h4, radial: 4.45e8, axial: 1.20e8, damping: {radial: 2.8e3, axial: 1.5e3}}  # [scaled] HS-A+B+C 2.77e8
 
 shafts:
   - name: lss                                # sun shaft: sun -> LSS with H1 (so the sun is

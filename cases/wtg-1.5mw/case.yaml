@@ -72,6 +72,7 @@ planetary_stages:
     planet_bearing:
       radial: 3.64e9                         # [scaled] GRC 2.61e9 x lambda
       axial: 1.40e8                          # [scaled] GRC 1.0e8 x lambda
+      damping: {radial: 3.8e4, axial: 7.4e3}  # [assumed] 2 % of critical: 2 (0.02) sqrt(k m_planet)
 
 meshes:
   - name: h1-h2
@@ -101,11 +102,12 @@ meshes:
     error_amplitude: 5.0e-6                  # [assumed] as the planet meshes
 
 bearings:                                    # [scaled] GRC case (radial, axial) x lambda
-  - {name: carrier-bearing, body: carrier, radial: 1.33e9, axial: 4.00e7}
-  - {name: h1-bearing, body: h1, radial: 1.23e9, axial: 5.52e7}
-  - {name: h2-bearing, body: h2, radial: 6.21e8, axial: 4.60e7}
-  - {name: h3-bearing, body: h3, radial: 1.23e9, axial: 4.60e7}
-  - {name: h4-bearing, body: h4, radial: 6.21e8, axial: 1.67e8}
+  # damping [assumed]: 2 % of critical on the body's own mass, c = 2 (0.02) sqrt(k m)
+  - {name: carrier-bearing, body: carrier, radial: 1.33e9, axial: 4.00e7, damping: {radial: 8.2e4, axial: 1.4e4}}
+  - {name: h1-bearing, body: h1, radial: 1.23e9, axial: 5.52e7, damping: {radial: 5.2e4, axial: 1.1e4}}
+  - {name: h2-bearing, body: h2, radial: 6.21e8, axial: 4.60e7, damping: {radial: 1.1e4, axial: 3.0e3}}
+  - {name: h3-bearing, body: h3, radial: 1.23e9, axial: 4.60e7, damping: {radial: 2.9e4, axial: 5.6e3}}
+  - {name: h4-bearing, body: h4, radial: 6.21e8, axial: 1.67e8, damping: {radial: 5.5e3, axial: 2.8e3}}
 
 shafts:
   - name: lss                                # sun shaft to the LSS with H1: the sun is
