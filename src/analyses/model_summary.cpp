@@ -1,5 +1,6 @@
 #include "analyses/model_summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -83,6 +84,12 @@ nlohmann::json model_summary_json(const GearSystem& system) {
                       {"planets", planets},
                       {"planet_angles_deg", angles},
                       {"carrier_radius_m", s.carrier_radius}});
+    // Nominal carrier speed (from the input speed and the kinematics): one revolution of the
+    // carrier is the period of the static trajectory and of the planets' load pattern.
+    const int c = system.rotation_dof(s.carrier);
+    if (system.has_kinematics() && m.loads.input && m.loads.input->speed_rpm > 0 && c >= 0)
+      stages.back()["carrier_speed_rpm"] =
+          std::abs(system.kinematics()(c)) * m.loads.input->speed_rpm;
   }
   nlohmann::json j = {{"dofs", system.dofs().size()},
                       {"dof_set", dof_set_name(m.dof_set)},
@@ -91,6 +98,12 @@ nlohmann::json model_summary_json(const GearSystem& system) {
                       {"bearings", bearings},
                       {"shafts", shafts},
                       {"planetary_stages", stages}};
+  if (m.loads.input) {
+    nlohmann::json in = {{"body", m.bodies[m.loads.input->body].name},
+                         {"torque_Nm", m.loads.input->torque}};
+    if (m.loads.input->speed_rpm > 0) in["speed_rpm"] = m.loads.input->speed_rpm;
+    j["input"] = in;
+  }
   if (system.has_kinematics() && m.loads.output) {
     const int out = system.rotation_dof(m.loads.output->body);
     if (out >= 0) j["speed_ratio_output_per_input"] = system.kinematics()(out);

@@ -1,0 +1,19 @@
+# Smoke runs of the paper studies (postprocess/paper_studies.py --smoke): every study of the
+# seed paper (Figs 5-19) on tiny settings, for both gearbox cases. The script exits non-zero if
+# a hygear run fails, a figure is missing or a digest value in results.json is not finite.
+# Needs Debian's python3 with numpy + matplotlib. Label: study (ctest -L study).
+add_test(NAME studies/smoke
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postprocess/paper_studies.py --smoke
+                 --case ${PROJECT_SOURCE_DIR}/cases/wtg-1.5mw
+                 --hygear $<TARGET_FILE:hygear>
+                 --out ${PROJECT_BINARY_DIR}/studies-smoke/out
+                 --figures ${PROJECT_BINARY_DIR}/studies-smoke/figures)
+set_tests_properties(studies/smoke PROPERTIES LABELS study TIMEOUT 600)
+
+add_test(NAME studies/smoke-grc-750kw
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postprocess/paper_studies.py --smoke
+                 --case ${PROJECT_SOURCE_DIR}/cases/grc-750kw
+                 --hygear $<TARGET_FILE:hygear>
+                 --out ${PROJECT_BINARY_DIR}/studies-smoke-grc-750kw/out
+                 --figures ${PROJECT_BINARY_DIR}/studies-smoke-grc-750kw/figures)
+set_tests_properties(studies/smoke-grc-750kw PROPERTIES LABELS study TIMEOUT 600)
