@@ -22,7 +22,9 @@ int main(int argc, char** argv) {
                     "index, e.g. --set bodies.sun.mass=120");
     sub->add_flag("-q,--quiet", opt.quiet, "no progress messages on stderr");
     if (writes)
-      sub->add_option("-o,--output", opt.out_dir, "output folder (default results/<case name>)");
+      sub->add_option("-o,--output", opt.out_dir,
+                      cmd == Command::Sweep ? "output folder (default results/<case name>-sweep)"
+                                            : "output folder (default results/<case name>)");
     sub->callback([&command, cmd] { command = cmd; });
     return sub;
   };
