@@ -291,7 +291,7 @@ int run_sweep(const CommonOptions& opt) {
     } else {
       sw.fail(p, failure_message(d / "log.txt", e));
     }
-    progress.update(++finished, 0);
+    if (!cut) progress.update(++finished, 0);  // interrupted points are not done
     if (Clock::now() - last_table > std::chrono::seconds(1)) {
       sw.write_table();
       last_table = Clock::now();
