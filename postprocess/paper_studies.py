@@ -534,7 +534,7 @@ def study_fig16_17(c):
         t, kv = ts["time_s"], ts[f"Kv_{mesh}"]
         late = t >= c.s["skip"]
         i = np.flatnonzero(late)[np.argmax(kv[late])]
-        fig, ax = plt.subplots(figsize=(8, 5.0))
+        fig, (ax, zx) = plt.subplots(2, 1, figsize=(8, 7.0), height_ratios=[3, 2])
         ax.plot(t, kv, lw=0.6, label=f"$K_v$ {mesh}")
         ax.plot(t[i], kv[i], "rv", ms=9, label=f"max {kv[i]:.4f} at t = {t[i]:.3f} s "
                                                 f"(summary {d[mesh]:.4f})")
@@ -544,8 +544,16 @@ def study_fig16_17(c):
         ax.set_ylabel("dynamic load factor $K_v$ = F(t) / F_static [-]")
         ax.set_xlim(t[0], t[-1])
         grid(ax)
-        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
-        c.title(ax, fig_no, f"dynamic load factor, {lab} mesh {mesh}")
+        ax.legend(fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3)
+        c.title(fig, fig_no, f"dynamic load factor, {lab} mesh {mesh}")
+        # The last 50 ms: the mesh-frequency fluctuation the full view compresses to a band.
+        window = min(0.05, 0.5 * (t[-1] - t[0]))
+        z = t >= t[-1] - window
+        zx.plot(t[z] * 1e3, kv[z], lw=1.0, marker=".", ms=2)
+        zx.axhline(1.0, color="k", lw=0.7)
+        zx.set_xlabel("time [ms] (the last %.0f ms)" % (window * 1e3))
+        zx.set_ylabel("$K_v$ [-]")
+        grid(zx)
         fig.tight_layout()
         c.save(fig, f"fig{fig_no}_dlf_{lab.lower()}")
 
@@ -690,7 +698,16 @@ def main(argv=None):
                     stage=getattr(c, "stage", None)),
         results=c.digest, figures=[os.path.basename(f) for f in c.figures],
         runtime_s=dict(times, total=total), failures=failures)
-    with open(os.path.join(c.fig_dir, "results.json"), "w") as f:
+    path = os.path.join(c.fig_dir, "results.json")
+    if only and os.path.isfile(path):  # a partial run updates the digest, it does not replace it
+        with open(path) as f:
+            old = json.load(f)
+        if old.get("settings") == digest["settings"]:
+            merged = collections.OrderedDict(old.get("results", {}))
+            merged.update(digest["results"])
+            digest["results"] = merged
+            digest["figures"] = sorted(set(old.get("figures", [])) | set(digest["figures"]))
+    with open(path, "w") as f:
         json.dump(digest, f, indent=1)
     print(f"\ndigest {os.path.relpath(os.path.join(c.fig_dir, 'results.json'))} ({c.name}):")
     w = max((len(k) for k in c.digest), default=10)
