@@ -191,6 +191,12 @@ int run_sweep(const CommonOptions& opt) {
 
   const io::Case base = io::read_case(opt.case_path, opt.overrides);
   if (!opt.analyses.empty()) parse_analyses(opt.analyses);  // reject bad names before starting
+  const AnalysisSettings& asked = base.analyses;
+  if (opt.analyses.empty() && !asked.statics.requested && !asked.modal.requested &&
+      !asked.transient.requested)
+    throw InputError(base.file, 0, "analyses",
+                     "the case asks for no analysis: give --analyses static,modal,transient or "
+                     "add an analyses block");
   sw.dir = opt.out_dir.empty() ? "results/" + base.model.name + "-sweep" : opt.out_dir;
   const nlohmann::json plan = make_plan(opt, base.file, sw.parameters);
   sw.child_base = {"run", plan["case_file"].get<std::string>(), "-q"};

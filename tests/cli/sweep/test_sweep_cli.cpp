@@ -198,3 +198,21 @@ TEST_CASE("a sweep whose every point is rejected is an input error and writes no
     CHECK_FALSE(fs::exists(out + "/sweep_plan.json"));
   }
 }
+
+TEST_CASE("a sweep of a case that asks for no analysis is refused before any point runs",
+          "[cli][sweep]") {
+  TempDir dir;
+  write_text(dir / "case.yaml", hygear::test::lin_parker_loaded(false, "planar"));
+  const std::string out = dir / "sw";
+  const CliResult r =
+      run_cli({"sweep", dir / "case.yaml", "-o", out, "--param", "loads.input.torque=1,2"}, dir);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("key 'analyses'") != std::string::npos);
+  CHECK(r.err.find("--analyses") != std::string::npos);
+  CHECK_FALSE(fs::exists(out + "/sweep_plan.json"));
+  // --analyses supplies what the case leaves out.
+  CHECK(run_cli({"sweep", dir / "case.yaml", "-o", out, "-q", "--analyses", "static", "--param",
+                 "loads.input.torque=1,2"},
+                dir)
+            .exit_code == 0);
+}
