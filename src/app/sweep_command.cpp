@@ -155,7 +155,7 @@ void check_or_write_plan(const fs::path& dir, const nlohmann::json& plan, bool r
 }
 
 // Reads every pending point's case in this process: a point whose values the case rejects
-// fails at once. Returns the first such error; all failing means a bad sweep (exit 2).
+// fails at once (its message goes to errors; all failing means a bad sweep, exit 2).
 void validate_points(Sweep& sw, const CommonOptions& opt, std::vector<std::string>& errors) {
   const bool was_quiet = log::quiet();
   log::set_quiet(true);
@@ -222,6 +222,8 @@ int run_sweep(const CommonOptions& opt) {
     throw InputError("command line", 0, "--param",
                      "every point of the sweep is rejected by the case; the first: " + errors[0]);
   check_or_write_plan(sw.dir, plan, opt.sweep.restart);
+  std::error_code stale;  // summary.json is written last: its presence means the sweep ended
+  fs::remove(sw.dir / "summary.json", stale);
   for (SweepPointResult& p : sw.points)
     if (p.status == "invalid") sw.fail(p, p.error);
 
