@@ -9,36 +9,18 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 #include "analyses/transient_analysis.hpp"
 #include "core/log.hpp"
 #include "linsolve/sparse_solver.hpp"
 #include "support/case_text.hpp"
+#include "support/gear_pair_case.hpp"
 
 using namespace hygear;
 
 namespace {
 
-constexpr double kStiffness = 1e8, kMeq = 1013.0, kTorque = 1000.0, kZeta = 0.1;
-const double kRb1 = 0.05 * std::cos(20 * M_PI / 180), kRb2 = 0.1 * std::cos(20 * M_PI / 180);
-
-std::string pair_case(double r, double error_ratio) {
-  const double wn = std::sqrt(kStiffness / kMeq);
-  const double omega_pinion = r * wn / 20;  // mesh frequency Z1 w1 = r wn
-  const double f0 = kTorque / kRb1;
-  std::ostringstream y;
-  y.precision(12);
-  y << "name: pair\nmodel: {dof_set: torsional}\nbodies:\n"
-    << "  - {name: pinion, mass: 10, inertia: " << 2 * kMeq * kRb1 * kRb1 << "}\n"
-    << "  - {name: wheel, mass: 20, inertia: " << 2 * kMeq * kRb2 * kRb2 << "}\n"
-    << "meshes:\n  - {name: mesh, gears: [pinion, wheel], teeth: [20, 40], normal_module: 0.005,"
-    << " face_width: 0.05, stiffness: " << kStiffness << ", damping_ratio: " << kZeta
-    << ", error_amplitude: " << error_ratio * f0 / kStiffness << "}\n"
-    << "loads:\n  input: {body: pinion, torque: " << kTorque
-    << ", speed_rpm: " << omega_pinion * 60 / (2 * M_PI) << "}\n  output: {body: wheel}\n";
-  return y.str();
-}
+using namespace test::gear_pair;
 
 nlohmann::json run(const std::string& yaml, TransientSettings s) {
   log::set_quiet(true);
@@ -68,7 +50,7 @@ TEST_CASE("single pair driven by transmission error: closed-form dynamic load fa
     s.skip = s.duration - 4 * 2 * M_PI / (r * wn);  // the last four mesh periods
     s.steps_per_mesh_period = 128;
     s.contact_loss = false;
-    const nlohmann::json j = run(pair_case(r, 0.2), s);
+    const nlohmann::json j = run(test::gear_pair_case(r, 0.2), s);
     INFO("r = " << r << ": DLF " << j["dynamic_load_factor"]["mesh"].get<double>()
                 << ", closed form " << closed_form_dlf(r, 0.2));
     CHECK(j["dynamic_load_factor"]["mesh"].get<double>() ==
@@ -84,7 +66,7 @@ TEST_CASE("constant stiffness and no error settle from rest to the static soluti
   s.duration = 60.0 / (kZeta * wn);
   s.skip = s.duration * 0.999;
   s.steps_per_mesh_period = 32;
-  const nlohmann::json j = run(pair_case(1.0, 0.0), s);
+  const nlohmann::json j = run(test::gear_pair_case(1.0, 0.0), s);
   // From rest the mesh overshoots (about 2 F0 at first), then settles to F0.
   CHECK(j["dynamic_load_factor"]["mesh"].get<double>() == Approx(1.0).epsilon(1e-6));
   CHECK(j["static_mesh_force_N"][0].get<double>() == Approx(kTorque / kRb1).epsilon(1e-9));
@@ -97,7 +79,8 @@ TEST_CASE("every solver backend gives the same transient", "[transient]") {
     s.solver = backend;
     s.duration = 0.05;
     s.steps_per_mesh_period = 32;
-    dlf.push_back(run(pair_case(0.9, 0.2), s)["dynamic_load_factor"]["mesh"].get<double>());
+    dlf.push_back(
+        run(test::gear_pair_case(0.9, 0.2), s)["dynamic_load_factor"]["mesh"].get<double>());
   }
   for (double d : dlf) CHECK(d == Approx(dlf[0]).epsilon(1e-9));
   CHECK(dlf[0] > 1.1);  // the error excites the mesh

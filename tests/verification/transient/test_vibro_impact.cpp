@@ -20,32 +20,14 @@
 #include "analyses/transient_analysis.hpp"
 #include "core/log.hpp"
 #include "support/case_text.hpp"
+#include "support/gear_pair_case.hpp"
 
 using namespace hygear;
 
 namespace {
 
-constexpr double kStiffness = 1e8, kMeq = 1013.0, kTorque = 1000.0, kZeta = 0.1;
+using namespace test::gear_pair;
 constexpr double kRatio = 0.8;  // mesh frequency / natural frequency
-const double kRb1 = 0.05 * std::cos(20 * M_PI / 180), kRb2 = 0.1 * std::cos(20 * M_PI / 180);
-
-// As tests/verification/transient/test_single_pair.cpp: m_eq = 1013 kg, k = 1e8 N/m (50 Hz).
-std::string pair_case(double error_ratio) {
-  const double wn = std::sqrt(kStiffness / kMeq);
-  const double omega_pinion = kRatio * wn / 20;  // mesh frequency Z1 w1 = r wn
-  const double f0 = kTorque / kRb1;
-  std::ostringstream y;
-  y.precision(12);
-  y << "name: impact\nmodel: {dof_set: torsional}\nbodies:\n"
-    << "  - {name: pinion, mass: 10, inertia: " << 2 * kMeq * kRb1 * kRb1 << "}\n"
-    << "  - {name: wheel, mass: 20, inertia: " << 2 * kMeq * kRb2 * kRb2 << "}\n"
-    << "meshes:\n  - {name: mesh, gears: [pinion, wheel], teeth: [20, 40], normal_module: 0.005,"
-    << " face_width: 0.05, stiffness: " << kStiffness << ", damping_ratio: " << kZeta
-    << ", error_amplitude: " << error_ratio * f0 / kStiffness << "}\n"
-    << "loads:\n  input: {body: pinion, torque: " << kTorque
-    << ", speed_rpm: " << omega_pinion * 60 / (2 * M_PI) << "}\n  output: {body: wheel}\n";
-  return y.str();
-}
 
 struct Result {
   nlohmann::json summary;
@@ -55,7 +37,7 @@ struct Result {
 Result run(double error_ratio, int steps_per_mesh_period) {
   static std::atomic<int> counter{0};
   log::set_quiet(true);
-  io::Case c = test::case_from_yaml(pair_case(error_ratio));
+  io::Case c = test::case_from_yaml(test::gear_pair_case(kRatio, error_ratio, "impact"));
   GearSystem system(std::move(c.model));
   TransientSettings s;
   const double mesh_period = 2 * M_PI / (kRatio * std::sqrt(kStiffness / kMeq));  // 25 ms
