@@ -7,19 +7,31 @@
 
 namespace hygear::io {
 
+int CaseBuilder::add_body(Body body, BodySpec spec) {
+  const int index = static_cast<int>(model.bodies.size());
+  body_index_.emplace(body.name, index);
+  model.bodies.push_back(std::move(body));
+  specs.push_back(std::move(spec));
+  return index;
+}
+
+int CaseBuilder::find_body(const std::string& name) const {
+  const auto it = body_index_.find(name);
+  return it == body_index_.end() ? -1 : it->second;
+}
+
 int CaseBuilder::body(YamlMap& map, const std::string& key, const std::string& name) const {
-  const int i = model.find_body(name);
+  const int i = find_body(name);
   if (i >= 0) return i;
   std::string list;
   for (const Body& bd : model.bodies) list += (list.empty() ? "" : ", ") + bd.name;
   map.fail(key, "no body named '" + name + "' (bodies: " + list + ")");
 }
 
-void CaseBuilder::check_unique(YamlMap& map, const std::string& kind, const std::string& name,
-                               const std::vector<std::string>& taken) const {
+void CaseBuilder::claim_name(YamlMap& map, const std::string& kind, const std::string& name,
+                             std::unordered_set<std::string>& taken) const {
   if (name.empty()) map.fail("name", kind + " name must not be empty");
-  for (const std::string& t : taken)
-    if (t == name) map.fail("name", "duplicate " + kind + " name '" + name + "'");
+  if (!taken.insert(name).second) map.fail("name", "duplicate " + kind + " name '" + name + "'");
 }
 
 void CaseBuilder::set_base_radius(YamlMap& map, const std::string& key, int body, double rb) {
@@ -98,13 +110,12 @@ void read_mass_properties(YamlMap& m, Body& body, BodySpec& spec) {
 }
 
 void read_bodies(YamlMap& root, CaseBuilder& b) {
-  std::vector<std::string> names;
+  std::unordered_set<std::string> names;
   for (YamlMap& m : root.maps("bodies")) {
     Body body;
     BodySpec spec;
     body.name = m.required_text("name");
-    b.check_unique(m, "body", body.name, names);
-    names.push_back(body.name);
+    b.claim_name(m, "body", body.name, names);
     read_mass_properties(m, body, spec);
     body.fixed = m.boolean("fixed", false);
     body.base_radius = m.number("base_radius", 0, Sign::Positive, "m");
@@ -124,8 +135,7 @@ void read_bodies(YamlMap& root, CaseBuilder& b) {
     }
     m.done();
     spec.where = m;
-    b.model.bodies.push_back(body);
-    b.specs.push_back(spec);
+    b.add_body(std::move(body), std::move(spec));
   }
 }
 

@@ -4,6 +4,8 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/errors.hpp"
 #include "io/yaml_map.hpp"
@@ -32,12 +34,20 @@ struct CaseBuilder {
   double density = 7850;        ///< for derived blanks [kg/m^3]
   std::vector<BodySpec> specs;  ///< parallel to model.bodies
 
+  /// Appends a body (and its spec) and indexes its name; returns its index.
+  int add_body(Body body, BodySpec spec);
+  /// Index of the body called name, or -1 (hashed: reading stays linear in the bodies).
+  int find_body(const std::string& name) const;
   /// Index of an existing body named by key; fails naming the key and listing the bodies.
   int body(YamlMap& map, const std::string& key, const std::string& name) const;
-  void check_unique(YamlMap& map, const std::string& kind, const std::string& name,
-                    const std::vector<std::string>& taken) const;
+  /// Fails (on key "name") if name is empty or already in taken; otherwise adds it to taken.
+  void claim_name(YamlMap& map, const std::string& kind, const std::string& name,
+                  std::unordered_set<std::string>& taken) const;
   /// Sets a gear body's base radius, or checks it against the one it already has.
   void set_base_radius(YamlMap& map, const std::string& key, int body, double rb);
+
+ private:
+  std::unordered_map<std::string, int> body_index_;  ///< name -> index into model.bodies
 };
 
 /// mass, inertia, transverse_inertia and bore_diameter of a body (or planet template) map.

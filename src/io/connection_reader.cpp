@@ -11,12 +11,6 @@ namespace hygear::io {
 
 namespace {
 
-std::vector<std::string> names_of_meshes(const Model& m) {
-  std::vector<std::string> n;
-  for (const GearMesh& g : m.meshes) n.push_back(g.name);
-  return n;
-}
-
 // Tooth data of a parallel mesh: fills geometry, radii, stiffness and the gears' blanks.
 void mesh_from_teeth(YamlMap& m, CaseBuilder& b, GearMesh& mesh) {
   const std::vector<double> z = m.numbers("teeth", Sign::Positive);
@@ -80,10 +74,12 @@ void mesh_from_radii(YamlMap& m, CaseBuilder& b, GearMesh& mesh) {
 }  // namespace
 
 void read_meshes(YamlMap& root, CaseBuilder& b) {
+  std::unordered_set<std::string> names;
+  for (const GearMesh& g : b.model.meshes) names.insert(g.name);
   for (YamlMap& m : root.maps("meshes")) {
     GearMesh mesh;
     mesh.name = m.required_text("name");
-    b.check_unique(m, "mesh", mesh.name, names_of_meshes(b.model));
+    b.claim_name(m, "mesh", mesh.name, names);
     const std::vector<std::string> gears = m.texts("gears");
     if (gears.size() != 2) m.fail("gears", "expected two body names [gear a, gear b]");
     mesh.body_a = b.body(m, "gears", gears[0]);
@@ -116,13 +112,12 @@ void read_meshes(YamlMap& root, CaseBuilder& b) {
 }
 
 void read_bearings(YamlMap& root, CaseBuilder& b) {
-  std::vector<std::string> names;
-  for (const Bearing& br : b.model.bearings) names.push_back(br.name);
+  std::unordered_set<std::string> names;
+  for (const Bearing& br : b.model.bearings) names.insert(br.name);
   for (YamlMap& m : root.maps("bearings")) {
     Bearing br;
     br.name = m.required_text("name");
-    b.check_unique(m, "bearing", br.name, names);
-    names.push_back(br.name);
+    b.claim_name(m, "bearing", br.name, names);
     br.body = b.body(m, "body", m.required_text("body"));
     const std::string to = m.text("to", "ground");
     if (to != "ground") {
@@ -149,12 +144,11 @@ void read_bearings(YamlMap& root, CaseBuilder& b) {
 }
 
 void read_shafts(YamlMap& root, CaseBuilder& b) {
-  std::vector<std::string> names;
+  std::unordered_set<std::string> names;
   for (YamlMap& m : root.maps("shafts")) {
     Shaft s;
     s.name = m.required_text("name");
-    b.check_unique(m, "shaft", s.name, names);
-    names.push_back(s.name);
+    b.claim_name(m, "shaft", s.name, names);
     const std::vector<std::string> ends = m.texts("bodies");
     if (ends.size() != 2) m.fail("bodies", "expected two body names [a, b]");
     s.body_a = b.body(m, "bodies", ends[0]);

@@ -161,12 +161,11 @@ std::vector<double> planet_angles(YamlMap& planets, int count, const StageGeomet
 }  // namespace
 
 void read_planetary_stages(YamlMap& root, CaseBuilder& b) {
-  std::vector<std::string> stage_names;
+  std::unordered_set<std::string> stage_names;
   for (YamlMap& m : root.maps("planetary_stages")) {
     PlanetaryStage st;
     st.name = m.required_text("name");
-    b.check_unique(m, "stage", st.name, stage_names);
-    stage_names.push_back(st.name);
+    b.claim_name(m, "stage", st.name, stage_names);
     const int stage_index = static_cast<int>(b.model.stages.size());
     st.sun = b.body(m, "sun", m.required_text("sun"));
     st.ring = b.body(m, "ring", m.required_text("ring"));
@@ -225,7 +224,7 @@ void read_planetary_stages(YamlMap& root, CaseBuilder& b) {
     for (int n = 0; n < count; ++n) {
       Body p = tmpl;
       p.name = prefix + std::to_string(n + 1);
-      if (b.model.find_body(p.name) >= 0)
+      if (b.find_body(p.name) >= 0)
         planets.fail("name_prefix", "planet name '" + p.name + "' is already a body name");
       p.planet_index = n;
       if (!pos_err.empty()) {
@@ -241,9 +240,7 @@ void read_planetary_stages(YamlMap& root, CaseBuilder& b) {
         p.runout.phase = deg2rad(r.number("phase_deg", 0, Sign::Any, "deg"));
         r.done();
       }
-      st.planets.push_back(static_cast<int>(b.model.bodies.size()));
-      b.model.bodies.push_back(p);
-      b.specs.push_back(tspec);
+      st.planets.push_back(b.add_body(std::move(p), tspec));
     }
     planets.done();
 
