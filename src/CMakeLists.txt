@@ -22,7 +22,7 @@ hygear_layer(integrators DEPS hygear_core)
 hygear_layer(assembly  DEPS hygear_model)
 hygear_layer(modal     DEPS hygear_assembly hygear_linsolve)
 target_include_directories(hygear_modal PUBLIC ${SPECTRA_INCLUDE_DIR})
-hygear_layer(io        DEPS hygear_model yaml-cpp)
+hygear_layer(io        DEPS hygear_model hygear_excitation hygear_integrators yaml-cpp)
 hygear_layer(output    DEPS hygear_core nlohmann_json::nlohmann_json VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 hygear_layer(analyses  DEPS hygear_modal hygear_io hygear_excitation hygear_integrators hygear_output)
 

@@ -9,7 +9,10 @@ namespace hygear {
 
 namespace {
 
-std::unique_ptr<excitation::MeshStiffness> stiffness_of(const GearMesh& m) {
+// The case reader has built each variation once already (io/input_checks.cpp), so a failure
+// here is unexpected; it still names the case file and the mesh.
+std::unique_ptr<excitation::MeshStiffness> stiffness_of(const GearMesh& m,
+                                                        const std::string& model_file) {
   const StiffnessVariation& v = m.variation;
   using Kind = StiffnessVariation::Kind;
   try {
@@ -32,7 +35,7 @@ std::unique_ptr<excitation::MeshStiffness> stiffness_of(const GearMesh& m) {
                                                    m.geometry->overlap_ratio, v.harmonics);
     }
   } catch (const std::invalid_argument& e) {
-    throw InputError("", 0, "meshes." + m.name + ".stiffness_variation", e.what());
+    throw InputError(model_file, 0, "meshes." + m.name + ".stiffness_variation", e.what());
   }
   return nullptr;
 }
@@ -63,7 +66,7 @@ std::vector<MeshExcitation> build_mesh_excitations(const GearSystem& system) {
     else if (m.variation.kind != StiffnessVariation::Kind::Constant || m.error_amplitude != 0)
       throw InputError(model.source_file, 0, "meshes." + m.name,
                        "a time-varying stiffness or error needs tooth counts (mesh frequency)");
-    x.stiffness = stiffness_of(m);
+    x.stiffness = stiffness_of(m, model.source_file);
     x.error = {m.error, m.error_amplitude, m.error_phase};
     if (!std::isnan(m.phase)) {
       x.phase = m.phase;

@@ -19,10 +19,9 @@ ModalResult compute_modes(const GearSystem& system, const Configuration& config,
                : settings.method == "shift-invert" ? modal::EigenMethod::ShiftInvert
                                                    : modal::EigenMethod::Auto;
   opt.count = settings.count;
+  opt.dense_limit = ModalSettings::kDenseLimit;
   const int n = system.dofs().size();
-  const bool dense = settings.method == "dense" ||
-                     (settings.method == "auto" && n <= modal::EigenOptions{}.dense_limit);
-  const int limit = dense ? n : n - 1;  // Lanczos needs fewer modes than DOFs
+  const int limit = settings.max_count(n);  // also checked when the case is read
   if (settings.count > limit)
     throw InputError(system.model().source_file, 0, "analyses.modal.count",
                      "asks for " + std::to_string(settings.count) + " modes but the model has " +

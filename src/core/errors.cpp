@@ -3,19 +3,26 @@
 namespace hygear {
 
 namespace {
-std::string format_input_error(const std::string& file, int line, const std::string& key,
-                               const std::string& what) {
+std::string format_input_error(const std::string& file, int line, int column,
+                               const std::string& key, const std::string& what) {
   std::string where = file.empty() ? std::string("<input>") : file;
   if (line > 0) where += ":" + std::to_string(line);
+  if (line > 0 && column > 0) where += ":" + std::to_string(column);
   if (!key.empty()) where += ": key '" + key + "'";
   return where + ": " + what;
 }
 }  // namespace
 
 InputError::InputError(std::string file, int line, std::string key, const std::string& what)
-    : std::runtime_error(format_input_error(file, line, key, what)),
+    : InputError(std::move(file), line, 0, std::move(key), what) {}
+
+InputError::InputError(std::string file, int line, int column, std::string key,
+                       const std::string& what)
+    : std::runtime_error(format_input_error(file, line, column, key, what)),
       file_(std::move(file)),
       line_(line),
-      key_(std::move(key)) {}
+      column_(column),
+      key_(std::move(key)),
+      reason_(what) {}
 
 }  // namespace hygear

@@ -10,14 +10,21 @@ namespace hygear {
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, int line, std::string key, const std::string& what);
+  /// With a column too (1-based character column, 0 = unknown): "file:line:column: ...".
+  InputError(std::string file, int line, int column, std::string key, const std::string& what);
   const std::string& file() const { return file_; }
   int line() const { return line_; }
+  int column() const { return column_; }
   const std::string& key() const { return key_; }
+  /// What was expected, without the location (what() = location + ": " + reason()).
+  const std::string& reason() const { return reason_; }
 
  private:
   std::string file_;
   int line_;
+  int column_ = 0;
   std::string key_;
+  std::string reason_;
 };
 
 /// Numerical trouble (singular matrix, NaN, divergence): names where it happened.

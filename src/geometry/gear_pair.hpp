@@ -10,6 +10,9 @@
 // thickens the ring teeth, lowers the inner tip radius (r_a2 = r2 - m_n (1 + x2)) and reduces a_w.
 // Textbooks that write the ring formulas with (x2 - x1) and (1 - x2) (e.g. KHK) use -x2.
 
+#include <stdexcept>
+#include <string>
+
 namespace hygear::geometry {
 
 struct GearPairInput {
@@ -47,9 +50,46 @@ struct GearPairGeometry {
   double mesh_stiffness = 0;                ///< c_gamma_alpha * b [N/m], along the line of action
 };
 
-/// Computes the pair geometry; throws std::invalid_argument with a plain-language reason
-/// (e.g. "centre distance 0.30 m is smaller than the sum of base radii 0.31 m").
+/// The input a geometry error is blamed on (so that a reader can name the key it came from).
+enum class GearPairField {
+  Teeth,
+  NormalModule,
+  PressureAngle,
+  HelixAngle,
+  FaceWidth,
+  ProfileShift1,
+  ProfileShift2,
+  ProfileShifts,  ///< both shifts together (their sum)
+  CenterDistance,
+  DedendumCoefficient
+};
+
+/// A pair that cannot exist, with the input that makes it so.
+class GearPairError : public std::invalid_argument {
+ public:
+  GearPairError(GearPairField field, const std::string& what)
+      : std::invalid_argument(what), field_(field) {}
+  GearPairField field() const { return field_; }
+
+ private:
+  GearPairField field_;
+};
+
+/// Computes the pair geometry; throws GearPairError (a std::invalid_argument) with a
+/// plain-language reason (e.g. "centre distance 0.30 m is smaller than the sum of base radii
+/// 0.31 m"), also when a tooth is pointed (tip thickness <= 0) or a derived quantity (radius,
+/// contact ratio, stiffness) is not finite and positive.
 GearPairGeometry gear_pair_geometry(const GearPairInput& in);
+
+/// Transverse tooth thickness on the tip circle [m], ISO 21771:2007 (tooth thickness s_yt on a
+/// diameter d_y, here d_y = d_a; also Niemann & Winter, Maschinenelemente II, ch. 21):
+///   external: s_at = d_a (pi/(2z) + 2 x tan(alpha_n)/z + inv(alpha_t) - inv(alpha_at))
+///   internal: s_at = d_a (pi/(2z) + 2 x tan(alpha_n)/z - inv(alpha_t) + inv(alpha_at))
+/// with cos(alpha_at) = d_b / d_a and x with the ISO 21771 sign (x > 0 thickens ring teeth).
+/// <= 0 means pointed teeth.
+double tip_tooth_thickness(int z, double x, double normal_pressure_angle,
+                           double transverse_pressure_angle, double base_radius, double tip_radius,
+                           bool internal);
 
 /// inv(alpha) = tan(alpha) - alpha.
 double involute(double alpha);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/types.hpp"
+#include "io/input_checks.hpp"
 
 namespace hygear::io {
 
@@ -96,6 +97,7 @@ void read_mesh_dynamics(YamlMap& m, GearMesh& mesh, std::size_t planets, int pla
     sv.harmonics = v->integer("harmonics", 3, 1, 200);
     if (!mesh.geometry) v->fail("type", "contact-ratio needs the mesh's tooth data");
   }
+  check_stiffness_variation(*v, mesh);
   v->done();
 }
 

@@ -5,6 +5,7 @@
 #include "core/errors.hpp"
 #include "core/types.hpp"
 #include "io/case_builder.hpp"
+#include "io/input_checks.hpp"
 
 namespace hygear::io {
 
@@ -38,7 +39,7 @@ void read_model_options(YamlMap& root, CaseBuilder& b) {
   opts->done();
 }
 
-void read_analyses(YamlMap& root, AnalysisSettings& a) {
+void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
   auto an = root.map("analyses");
   if (!an) return;
   a.statics.requested = an->present("static");
@@ -55,6 +56,7 @@ void read_analyses(YamlMap& root, AnalysisSettings& a) {
     a.modal.count = mo->integer("count", 0, 0, 1000000);
     a.modal.method = mo->choice("method", "auto", {"auto", "dense", "shift-invert"});
     a.modal.solver = mo->choice("solver", "cholmod", {"cholmod", "umfpack", "klu", "eigen"});
+    check_modal_count(*mo, a.modal, model);
     mo->done();
   }
   a.transient.requested = an->present("transient");
@@ -66,6 +68,7 @@ void read_analyses(YamlMap& root, AnalysisSettings& a) {
     t.steps_per_mesh_period = tr->integer("steps_per_mesh_period", 32, 4, 100000);
     t.integrator = tr->choice("integrator", "newmark", {"newmark", "hht", "generalized-alpha"});
     t.rho_inf = tr->bounded("rho_inf", 0.9, 0.0, 1.0, "-");
+    check_integrator(*tr, t);
     t.solver = tr->choice("solver", "cholmod", {"cholmod", "umfpack", "klu", "eigen"});
     t.strategy = tr->choice("strategy", "refactor", {"refactor", "low-rank"});
     t.contact_loss = tr->boolean("contact_loss", true);
@@ -113,7 +116,7 @@ Case read_case(const std::string& path, const std::vector<std::string>& override
       (!b.model.loads.input || b.model.loads.input->speed_rpm <= 0))
     throw InputError(c.file, 0, "model.carrier_frame_terms",
                      "carrier-frame terms need the speed: give loads.input.speed_rpm");
-  read_analyses(root, c.analyses);
+  read_analyses(root, c.analyses, b.model);
   root.done();
   derive_mass_properties(b);
   if (b.model.bodies.empty()) root.fail_here("the case defines no bodies");

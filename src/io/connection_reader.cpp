@@ -6,6 +6,7 @@
 #include "core/types.hpp"
 #include "geometry/gear_pair.hpp"
 #include "io/case_builder.hpp"
+#include "io/input_checks.hpp"
 
 namespace hygear::io {
 
@@ -34,8 +35,9 @@ void mesh_from_teeth(YamlMap& m, CaseBuilder& b, GearMesh& mesh) {
   geometry::GearPairGeometry g;
   try {
     g = geometry::gear_pair_geometry(in);
-  } catch (const std::invalid_argument& e) {
-    m.fail("teeth", e.what());
+  } catch (const geometry::GearPairError& e) {
+    const std::string shifts = x.empty() ? "teeth" : "profile_shift";
+    fail_gear_pair(m, e, "", ShiftKeys{&m, shifts, shifts, shifts});
   }
   const double rb_a = internal ? g.base_radius2 : g.base_radius1;
   const double rb_b = internal ? g.base_radius1 : g.base_radius2;
@@ -208,6 +210,7 @@ void read_loads(YamlMap& root, CaseBuilder& b) {
         if (p.is_relative()) p = std::filesystem::path(b.model.source_file).parent_path() / p;
         if (!std::filesystem::exists(p)) m->fail("csv", "no such file: " + p.string());
         t.csv_file = p.string();
+        check_torque_csv(*m, t.csv_file);
       }
     } else {
       t.torque_given = m->has("torque");

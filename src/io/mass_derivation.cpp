@@ -1,4 +1,8 @@
 // Mass properties of gear blanks the case left out, and the final per-body checks.
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
 #include "geometry/blank.hpp"
 #include "io/case_builder.hpp"
 
@@ -7,6 +11,37 @@ namespace hygear::io {
 namespace {
 // Default ring rim beyond the tooth root: 3 normal modules (documented in doc/case-format.md).
 constexpr double kRingRimModules = 3.0;
+
+bool finite(const geometry::MassProperties& p) {
+  return std::isfinite(p.mass) && std::isfinite(p.polar_inertia) &&
+         std::isfinite(p.transverse_inertia);
+}
+
+/// The blank's mass properties m = rho pi (r_o^2 - r_i^2) b, J, I_t must be finite: an overflow
+/// is blamed on model.density if a unit density gives finite values, else on the ring's outer
+/// size if the body gave it, else on the tooth data (face width, module) of its stage or mesh.
+void require_finite_blank(const CaseBuilder& b, const Body& body, const BodySpec& spec,
+                          const geometry::MassProperties& mp, double r_in, double r_out) {
+  if (finite(mp)) return;
+  const GearBlank& g = *spec.blank;
+  std::ostringstream what;
+  what << std::setprecision(4) << "the mass properties derived for gear '" << body.name
+       << "' are not finite (mass " << mp.mass << " kg, polar inertia " << mp.polar_inertia
+       << " kg m^2; blank radii " << r_in << " to " << r_out << " m, face width " << g.face_width
+       << " m, density " << b.density << " kg/m^3)";
+  if (finite(geometry::hollow_cylinder(r_in, r_out, g.face_width, 1.0)))
+    throw InputError(b.model.source_file, 0, "model.density", what.str() + ": density too large");
+  if (g.internal && spec.outer_diameter > 0)
+    spec.where->fail("outer_diameter", what.str() + ": outer diameter too large");
+  if (g.internal && spec.rim_thickness > 0)
+    spec.where->fail("rim_thickness", what.str() + ": rim thickness too large");
+  const std::string fix =
+      ": the face width or normal module of its tooth data is too large (or give mass and "
+      "inertia)";
+  if (spec.where) spec.where->fail("mass", what.str() + fix);
+  throw InputError(b.model.source_file, 0, "bodies." + body.name + ".mass", what.str() + fix);
+}
+
 }  // namespace
 
 void derive_mass_properties(CaseBuilder& b) {
@@ -30,11 +65,13 @@ void derive_mass_properties(CaseBuilder& b) {
                         (spec.rim_thickness > 0 ? spec.rim_thickness
                                                 : kRingRimModules * g.normal_module);
           mp = geometry::hollow_cylinder(r_in, r_out, g.face_width, b.density);
+          require_finite_blank(b, body, spec, mp, r_in, r_out);
         } else {
           const double r_bore = spec.bore_diameter / 2;
           if (r_bore >= g.reference_radius)
             spec.where->fail("bore_diameter", "bore is larger than the gear's pitch circle");
           mp = geometry::hollow_cylinder(r_bore, g.reference_radius, g.face_width, b.density);
+          require_finite_blank(b, body, spec, mp, r_bore, g.reference_radius);
         }
       } catch (const std::invalid_argument& e) {
         if (spec.where) spec.where->fail(g.internal ? "outer_diameter" : "bore_diameter", e.what());

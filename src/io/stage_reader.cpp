@@ -6,6 +6,7 @@
 #include "core/types.hpp"
 #include "geometry/gear_pair.hpp"
 #include "io/case_builder.hpp"
+#include "io/input_checks.hpp"
 
 namespace hygear::io {
 
@@ -36,11 +37,12 @@ MeshSpec read_mesh_spec(YamlMap& stage, const std::string& key, std::size_t plan
 }
 
 geometry::GearPairGeometry pair_or_fail(YamlMap& m, const std::string& what,
-                                        const geometry::GearPairInput& in) {
+                                        const geometry::GearPairInput& in,
+                                        const ShiftKeys& shifts) {
   try {
     return geometry::gear_pair_geometry(in);
-  } catch (const std::invalid_argument& e) {
-    m.fail("teeth", what + ": " + e.what());
+  } catch (const geometry::GearPairError& e) {
+    fail_gear_pair(m, e, what, shifts);
   }
 }
 
@@ -72,15 +74,21 @@ StageGeometry stage_geometry_from_teeth(YamlMap& m, YamlMap& teeth) {
   sp.helix_angle = rp.helix_angle = deg2rad(m.bounded("helix_angle_deg", 0, 0, 59.9, "deg"));
   sp.face_width = rp.face_width = m.required_number("face_width", Sign::Positive, "m");
   double xs = 0, xp = 0, xr = 0;
-  if (auto ps = m.map("profile_shift")) {
+  std::optional<YamlMap> ps = m.map("profile_shift");
+  if (ps) {
     xs = ps->number("sun", 0), xp = ps->number("planet", 0), xr = ps->number("ring", 0);
     ps->done();
   }
+  // Without profile_shift a pointed tooth comes from the tooth counts.
+  const ShiftKeys sp_shifts =
+      ps ? ShiftKeys{&*ps, "sun", "planet", "planet"} : ShiftKeys{&m, "teeth", "teeth", "teeth"};
+  const ShiftKeys rp_shifts =
+      ps ? ShiftKeys{&*ps, "planet", "ring", "ring"} : ShiftKeys{&m, "teeth", "teeth", "teeth"};
   const double a = m.number("center_distance", 0, Sign::Positive, "m");
   sp.z1 = g.zs, sp.z2 = g.zp, sp.x1 = xs, sp.x2 = xp, sp.center_distance = a;
   rp.z1 = g.zp, rp.z2 = g.zr, rp.x1 = xp, rp.x2 = xr, rp.internal = true, rp.center_distance = a;
-  g.sp = pair_or_fail(m, "sun-planet pair", sp);
-  g.rp = pair_or_fail(m, "ring-planet pair", rp);
+  g.sp = pair_or_fail(m, "sun-planet pair", sp, sp_shifts);
+  g.rp = pair_or_fail(m, "ring-planet pair", rp, rp_shifts);
   if (std::abs(g.sp->center_distance - g.rp->center_distance) > 1e-6 * g.sp->center_distance) {
     std::ostringstream msg;
     msg << "inconsistent tooth counts or profile shifts: sun-planet centre distance "
@@ -272,7 +280,6 @@ void read_planetary_stages(YamlMap& root, CaseBuilder& b) {
         mesh.error = s.error[n];
         mesh.contact_loss = s.contact_loss;
         mesh.geometry = internal ? g.rp : g.sp;
-        if (s.map) read_mesh_dynamics(*s.map, mesh, count, n);
         mesh.stiffness = s.stiffness;
         if (mesh.stiffness == 0) {
           if (!mesh.geometry)
@@ -281,6 +288,7 @@ void read_planetary_stages(YamlMap& root, CaseBuilder& b) {
           mesh.stiffness = mesh.geometry->mesh_stiffness;
           mesh.stiffness_source = "ISO 6336-1";
         }
+        if (s.map) read_mesh_dynamics(*s.map, mesh, count, n);
         (internal ? st.ring_meshes : st.sun_meshes)
             .push_back(static_cast<int>(b.model.meshes.size()));
         b.model.meshes.push_back(mesh);
