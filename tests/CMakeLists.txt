@@ -21,9 +21,17 @@ function(hygear_test_dir kind dir)
   target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${_name} PRIVATE ${_test_defs})
   add_dependencies(${_name} hygear)
+  set(_timeout 1500)  # ctest's default
+  if(DEFINED hygear_test_timeout_${kind}_${dir})
+    set(_timeout ${hygear_test_timeout_${kind}_${dir}})
+  endif()
   catch_discover_tests(${_name} TEST_PREFIX "${kind}/${dir}: "
-                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES TIMEOUT ${_timeout})
 endfunction()
+
+# Per-folder ctest timeouts [s]. unit/io reads 100 000 bodies: seconds when reading is linear,
+# minutes if a quadratic name look-up comes back (issue 8, item 8).
+set(hygear_test_timeout_unit_io 120)
 
 foreach(kind unit verification cli)
   file(GLOB _dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind}

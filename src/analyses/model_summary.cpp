@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/text.hpp"
+
 namespace hygear {
 
 namespace {
@@ -115,9 +117,9 @@ std::string model_summary_text(const GearSystem& system) {
   const Model& m = system.model();
   std::ostringstream o;
   char line[256];
-  o << "case " << m.name << ": " << m.bodies.size() << " bodies, " << system.dofs().size()
-    << " DOFs (" << dof_set_name(m.dof_set) << "), " << m.meshes.size() << " meshes, "
-    << m.bearings.size() << " bearings, " << m.shafts.size() << " shafts\n\n";
+  o << "case " << printable(m.name) << ": " << m.bodies.size() << " bodies, "
+    << system.dofs().size() << " DOFs (" << dof_set_name(m.dof_set) << "), " << m.meshes.size()
+    << " meshes, " << m.bearings.size() << " bearings, " << m.shafts.size() << " shafts\n\n";
   o << "bodies (* = derived from gear geometry)\n";
   std::snprintf(line, sizeof line, "  %-12s %-8s %6s %12s %14s %12s\n", "name", "role", "teeth",
                 "mass [kg]", "J [kg m^2]", "r_b [mm]");
@@ -129,12 +131,13 @@ std::string model_summary_text(const GearSystem& system) {
       return " ";
     };
     if (b.fixed) {
-      std::snprintf(line, sizeof line, "  %-12s %-8s %6d %12s %14s %12.3f\n", b.name.c_str(),
-                    body_role_name(b.role), b.teeth, "fixed", "-", b.base_radius * 1e3);
+      std::snprintf(line, sizeof line, "  %-12s %-8s %6d %12s %14s %12.3f\n",
+                    printable(b.name).c_str(), body_role_name(b.role), b.teeth, "fixed", "-",
+                    b.base_radius * 1e3);
     } else {
       std::snprintf(line, sizeof line, "  %-12s %-8s %6d %11.4g%s %13.5g%s %12.3f\n",
-                    b.name.c_str(), body_role_name(b.role), b.teeth, b.mass, mark("mass"),
-                    b.polar_inertia, mark("inertia"), b.base_radius * 1e3);
+                    printable(b.name).c_str(), body_role_name(b.role), b.teeth, b.mass,
+                    mark("mass"), b.polar_inertia, mark("inertia"), b.base_radius * 1e3);
     }
     o << line;
   }
@@ -143,10 +146,10 @@ std::string model_summary_text(const GearSystem& system) {
                 "k [N/m]", "alpha", "beta_b", "eps_a");
   o << line;
   for (const GearMesh& g : m.meshes) {
-    const std::string gears = m.bodies[g.body_a].name + "-" + m.bodies[g.body_b].name;
+    const std::string gears = printable(m.bodies[g.body_a].name + "-" + m.bodies[g.body_b].name);
     std::snprintf(line, sizeof line, "  %-18s %-8s %-22s %11.4g%s %7.2f° %7.2f° %8s\n",
-                  g.name.c_str(), g.internal ? "internal" : "external", gears.c_str(), g.stiffness,
-                  g.stiffness_source == "given" ? " " : "*", rad2deg(g.pressure_angle),
+                  printable(g.name).c_str(), g.internal ? "internal" : "external", gears.c_str(),
+                  g.stiffness, g.stiffness_source == "given" ? " " : "*", rad2deg(g.pressure_angle),
                   rad2deg(g.base_helix_angle),
                   g.geometry
                       ? std::to_string(g.geometry->transverse_contact_ratio).substr(0, 5).c_str()
@@ -155,11 +158,12 @@ std::string model_summary_text(const GearSystem& system) {
   }
   o << "\nbearings\n";
   for (const Bearing& b : m.bearings)
-    o << "  " << b.name << ": " << m.bodies[b.body].name << " to " << other_name(m, b.other) << "  "
-      << axis_values_text(b.stiffness) << "\n";
+    o << "  " << printable(b.name) << ": " << printable(m.bodies[b.body].name) << " to "
+      << printable(other_name(m, b.other)) << "  " << axis_values_text(b.stiffness) << "\n";
   if (!m.shafts.empty()) o << "\nshafts\n";
   for (const Shaft& s : m.shafts)
-    o << "  " << s.name << ": " << m.bodies[s.body_a].name << " - " << m.bodies[s.body_b].name
+    o << "  " << printable(s.name) << ": " << printable(m.bodies[s.body_a].name) << " - "
+      << printable(m.bodies[s.body_b].name)
       << (s.beam ? "  (Timoshenko beam)" : "  " + axis_values_text(s.stiffness)) << "\n";
   if (system.has_kinematics() && m.loads.output) {
     const int out = system.rotation_dof(m.loads.output->body);

@@ -1,15 +1,18 @@
 #include "core/errors.hpp"
 
+#include "core/text.hpp"
+
 namespace hygear {
 
 namespace {
 std::string format_input_error(const std::string& file, int line, int column,
                                const std::string& key, const std::string& what) {
-  std::string where = file.empty() ? std::string("<input>") : file;
+  // Names and values come from input files: shown escaped (core/text.hpp).
+  std::string where = file.empty() ? std::string("<input>") : printable(file);
   if (line > 0) where += ":" + std::to_string(line);
   if (line > 0 && column > 0) where += ":" + std::to_string(column);
-  if (!key.empty()) where += ": key '" + key + "'";
-  return where + ": " + what;
+  if (!key.empty()) where += ": key '" + printable(key) + "'";
+  return where + ": " + printable(what);
 }
 }  // namespace
 

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/text.hpp"
+
 namespace hygear {
 
 /// Bad input: names the file, the line (0 = unknown), the dotted key and what was expected.
@@ -30,7 +32,7 @@ class InputError : public std::runtime_error {
 /// Numerical trouble (singular matrix, NaN, divergence): names where it happened.
 class NumericalError : public std::runtime_error {
  public:
-  explicit NumericalError(const std::string& what) : std::runtime_error(what) {}
+  explicit NumericalError(const std::string& what) : std::runtime_error(printable(what)) {}
 };
 
 }  // namespace hygear

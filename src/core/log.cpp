@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include "core/text.hpp"
+
 namespace hygear::log {
 
 namespace {
@@ -19,10 +21,10 @@ void info(const std::string& message) {
   if (g_quiet) return;
   std::fflush(stdout);
   std::cout.flush();
-  std::cerr << message << std::endl;
+  std::cerr << printable(message) << std::endl;
 }
 void warn(const std::string& message) {
-  std::cerr << "warning: " << message << '\n';
+  std::cerr << "warning: " << printable(message) << '\n';
 }
 
 }  // namespace hygear::log

@@ -6,6 +6,7 @@
 #include "core/types.hpp"
 #include "io/case_builder.hpp"
 #include "io/input_checks.hpp"
+#include "io/input_file.hpp"
 
 namespace hygear::io {
 
@@ -13,6 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The case file itself, or the case.yaml of a folder; the file's type is checked on reading.
 std::string resolve_case_file(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
@@ -93,9 +95,15 @@ void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
 }  // namespace
 
 Case read_case(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string file = resolve_case_file(path);
+  return read_case_text(read_input_file(file, "case file"), file, overrides);
+}
+
+Case read_case_text(const std::string& text, const std::string& file,
+                    const std::vector<std::string>& overrides) {
   Case c;
-  c.file = resolve_case_file(path);
-  YAML::Node root_node = load_yaml_file(c.file);
+  c.file = file;
+  YAML::Node root_node = parse_yaml(text, c.file);
   auto source = std::make_shared<YamlSource>();
   source->file = c.file;
   source->overrides = apply_overrides(root_node, overrides);

@@ -7,6 +7,7 @@
 #include "geometry/gear_pair.hpp"
 #include "io/case_builder.hpp"
 #include "io/input_checks.hpp"
+#include "io/input_file.hpp"
 
 namespace hygear::io {
 
@@ -208,7 +209,8 @@ void read_loads(YamlMap& root, CaseBuilder& b) {
       if (!csv.empty()) {
         std::filesystem::path p(csv);
         if (p.is_relative()) p = std::filesystem::path(b.model.source_file).parent_path() / p;
-        if (!std::filesystem::exists(p)) m->fail("csv", "no such file: " + p.string());
+        const std::string unreadable = unreadable_reason(p.string());
+        if (!unreadable.empty()) m->fail("csv", p.string() + ": " + unreadable);
         t.csv_file = p.string();
         check_torque_csv(*m, t.csv_file);
       }

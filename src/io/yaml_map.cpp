@@ -1,10 +1,10 @@
 #include "io/yaml_map.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 namespace hygear::io {
 
@@ -172,11 +172,21 @@ bool YamlMap::boolean(const std::string& key, bool fallback) {
   fail(key, "expected true or false, got " + node_kind(n));
 }
 
+const std::string& YamlMap::utf8_text(const std::string& s, const std::string& key) const {
+  const std::size_t at = invalid_utf8_at(s);
+  if (at != std::string::npos) {
+    std::ostringstream msg;
+    msg << "expected UTF-8 text, got '" << s << "' (byte " << at + 1 << " is not UTF-8)";
+    fail(key, msg.str());
+  }
+  return s;
+}
+
 std::string YamlMap::text(const std::string& key, const std::string& fallback) {
   if (!has(key)) return fallback;
   const YAML::Node n = get(key);
   if (!n.IsScalar()) fail(key, "expected text, got " + node_kind(n));
-  return n.Scalar();
+  return utf8_text(n.Scalar(), key);
 }
 
 std::string YamlMap::required_text(const std::string& key) {
@@ -211,7 +221,7 @@ std::vector<std::string> YamlMap::texts(const std::string& key) {
   if (!n.IsSequence()) fail(key, "expected a list, got " + node_kind(n));
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsScalar()) fail(key, "expected a list of names, got " + node_kind(n[i]));
-    out.push_back(n[i].Scalar());
+    out.push_back(utf8_text(n[i].Scalar(), key));
   }
   return out;
 }
@@ -279,11 +289,9 @@ void YamlMap::done() const {
   }
 }
 
-YAML::Node load_yaml_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file, 0, "", "cannot open the case file for reading");
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
-    YAML::Node root = YAML::Load(in);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(file, 1, "", "a case file must be a map of keys");
     return root;
   } catch (const YAML::Exception& e) {

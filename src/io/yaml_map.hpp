@@ -64,6 +64,8 @@ class YamlMap {
  private:
   YAML::Node get(const std::string& key) const;  // marks used
   double to_number(const YAML::Node& n, const std::string& key, Sign sign, const char* unit) const;
+  /// s itself if it is valid UTF-8 (names end up in summary.json); fails on key otherwise.
+  const std::string& utf8_text(const std::string& s, const std::string& key) const;
   std::string child_path(const std::string& key) const;
   std::string overrides_near(const std::string& full) const;
   int line_of(const YAML::Node& n) const;
@@ -74,8 +76,9 @@ class YamlMap {
   mutable std::set<std::string> used_;
 };
 
-/// Loads a file; InputError (with the parser's line) when it is unreadable or not YAML.
-YAML::Node load_yaml_file(const std::string& file);
+/// Parses the text of a case file (named file in messages); InputError with the parser's line
+/// when it is not YAML or not a map of keys.
+YAML::Node parse_yaml(const std::string& text, const std::string& file);
 
 /// Applies "dotted.key=value" overrides in place; list elements by index or by name.
 /// Returns the overrides by resolved dotted key. Throws InputError naming the override.
