@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev     # summary.json
   catch2                 # unit tests (Catch2 v2)
   clang-format           # style check in scripts/test.sh
+  clang libclang-rt-14-dev   # libFuzzer harness of the case reader (scripts/fuzz.sh)
   python3 python3-numpy python3-matplotlib   # postprocess/ figures
 )
 if [[ "${HYGEAR_WITH_PETSC:-0}" == "1" ]]; then

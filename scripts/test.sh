@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite on a fresh Debian 12 machine (as root): install the Debian packages,
 # check formatting, build with warnings as errors and run ctest; then build once more with
-# AddressSanitizer + UndefinedBehaviorSanitizer and run the suite again.
-#   HYGEAR_SKIP_SANITIZERS=1 scripts/test.sh   skips the sanitizer pass (local use)
+# AddressSanitizer + UndefinedBehaviorSanitizer and run the suite again, and fuzz the case
+# reader for a minute (clang + libFuzzer, scripts/fuzz.sh).
+#   HYGEAR_SKIP_SANITIZERS=1 scripts/test.sh   skips the sanitizer pass and the fuzzing (local use)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -27,4 +28,7 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   # far longer and add no coverage beyond the CLI tests (the same code paths, in Python).
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --output-on-failure -j "$(nproc)" -LE study)
+
+  echo "== libFuzzer on the case reader, 60 s (doc/fuzzing.md)"
+  bash scripts/fuzz.sh 60
 fi
