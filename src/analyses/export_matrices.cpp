@@ -1,5 +1,7 @@
 #include "analyses/export_matrices.hpp"
 
+#include "analyses/time_varying_export.hpp"
+
 #include "output/csv_writer.hpp"
 #include "output/matrix_market.hpp"
 
@@ -46,7 +48,14 @@ nlohmann::json export_matrices(const GearSystem& system, const std::string& out_
     files.push_back(file);
   }
   meshes.close();
-  return {{"dofs", dofs.size()}, {"files", files}};
+  nlohmann::json out = {{"dofs", dofs.size()}, {"files", files}};
+  // The transient's time-varying equations (doc/export-format.md), when the loads define them.
+  if (can_export_time_varying_system(system))
+    out["time_varying_system"] = export_time_varying_system(system, out_dir);
+  else
+    out["time_varying_system"] =
+        "not written: needs loads.input with speed_rpm, loads.output and a one-DOF train";
+  return out;
 }
 
 }  // namespace hygear
