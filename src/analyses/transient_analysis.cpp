@@ -26,19 +26,54 @@ namespace {
 struct TimeGrid {
   double dt = 0, duration = 0;
   long steps = 0;
+  double fastest_mesh_period = 0;  ///< [s]; 0 when no mesh has a frequency
 };
+
+/// The largest number of time steps a run may take (about 10 h at 1.5 us per step, and the
+/// outputs of so many steps would fill a disk).
+constexpr double kMaxSteps = 5e7;
+/// A step longer than this share of the fastest mesh period does not resolve the mesh.
+constexpr double kMaxStepPerMeshPeriod = 0.2;
+/// A mesh out of contact for more than this share of the run is warned about.
+constexpr double kLargeSeparatedShare = 0.05;
+
+// The origin to name, or the case key `analyses.transient.<key>` when nothing was written.
+SettingOrigin origin_or_key(const SettingOrigin& o, const Model& model, const char* key) {
+  if (!o.key.empty()) return o;
+  return {model.source_file, 0, std::string("analyses.transient.") + key};
+}
+
+// A time grid of more than kMaxSteps steps (or an overflowing one: 1e300 s, 1e-300 s) is an
+// input error naming the value that made it so: the time step when the span would be fine at
+// the default resolution, otherwise the span.
+[[noreturn]] void too_many_steps(const Model& model, const TransientSettings& s, const TimeGrid& g,
+                                 double steps, double default_dt) {
+  const bool blame_step = !(g.duration / default_dt > kMaxSteps);
+  SettingOrigin o =
+      blame_step ? (s.dt > 0 ? origin_or_key(s.dt_origin, model, "dt")
+                             : origin_or_key(s.steps_origin, model, "steps_per_mesh_period"))
+                 : (s.duration > 0 ? origin_or_key(s.duration_origin, model, "duration")
+                                   : origin_or_key(s.revolutions_origin, model, "revolutions"));
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "the run would take " << steps << " time steps (" << g.duration << " s in steps of "
+      << g.dt << " s); at most " << kMaxSteps << " steps are allowed: "
+      << (blame_step ? "enlarge the time step" : "shorten the simulated time");
+  throw InputError(o.file, o.line, o.key, msg.str());
+}
 
 TimeGrid time_grid(const GearSystem& system, const GearOperator& op, const TransientSettings& s) {
   const Model& model = system.model();
   TimeGrid g;
   double fastest = 0;
   for (const MeshExcitation& x : op.excitations()) fastest = std::max(fastest, x.frequency);
+  if (fastest > 0) g.fastest_mesh_period = 2 * kPi / fastest;
   g.dt = s.dt;
   if (g.dt <= 0) {
     if (!(fastest > 0))
       throw InputError(model.source_file, 0, "analyses.transient.dt",
                        "give dt: no mesh has tooth counts to derive the mesh period from");
-    g.dt = 2 * kPi / fastest / s.steps_per_mesh_period;
+    g.dt = g.fastest_mesh_period / s.steps_per_mesh_period;
   }
   g.duration = s.duration;
   if (g.duration <= 0) {
@@ -50,6 +85,9 @@ TimeGrid time_grid(const GearSystem& system, const GearOperator& op, const Trans
                        "give duration: there is no carrier to count revolutions of");
     g.duration = s.revolutions * 2 * kPi / wc;
   }
+  const double steps = std::ceil(g.duration / g.dt - 1e-9);
+  if (!(steps <= kMaxSteps))  // also inf and NaN: the cast below would be undefined
+    too_many_steps(model, s, g, steps, fastest > 0 ? g.fastest_mesh_period / 32 : g.dt);
   if (s.skip >= g.duration) {
     std::ostringstream msg;
     msg << "the start-up time left out of the statistics (" << s.skip
@@ -57,10 +95,7 @@ TimeGrid time_grid(const GearSystem& system, const GearOperator& op, const Trans
         << " s); shorten skip or lengthen the run";
     throw InputError(model.source_file, 0, "analyses.transient.skip", msg.str());
   }
-  g.steps = static_cast<long>(std::ceil(g.duration / g.dt - 1e-9));
-  if (g.steps > 50000000)
-    throw InputError(model.source_file, 0, "analyses.transient",
-                     "more than 5e7 time steps: shorten the duration or enlarge dt");
+  g.steps = static_cast<long>(steps);
   return g;
 }
 
@@ -180,22 +215,31 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
     periods.emplace_back(static_cast<int>(nm), w > 0 ? 2 * kPi / w : 0.0, s.skip);
   }
   std::vector<double> force_max(nm, -INFINITY);
+  std::vector<long> separated_steps(nm, 0);  // recorded instants with the mesh out of contact
+  long recorded_steps = 0;
 
+  // Recorded quantities come from the operator's cached terms at t; buffers are reused.
+  MeshState ms;
+  GearOperator::BearingForces bf;
+  std::vector<double> row;
+  row.reserve(header.size());
   auto record = [&](long step, double t) {
-    const MeshState ms = op.mesh_state(t, integ.u(), integ.v());
+    op.mesh_state(t, integ.u(), integ.v(), ms);
     for (std::size_t m = 0; m < nm; ++m)
       if (!std::isfinite(ms.force[m]))
         throw NumericalError("force of mesh " + model.meshes[m].name + " is not finite");
     for (PeriodMaxima& p : periods) p.add(t, ms.force);
+    ++recorded_steps;
+    for (std::size_t m = 0; m < nm; ++m) separated_steps[m] += !ms.in_contact[m];
     if (t >= s.skip)
       for (std::size_t m = 0; m < nm; ++m) force_max[m] = std::max(force_max[m], ms.force[m]);
     if (step % s.output_stride == 0) {
-      std::vector<double> row = {t};
+      row.assign(1, t);
       row.insert(row.end(), ms.force.begin(), ms.force.end());
       for (std::size_t m = 0; m < nm; ++m)
         row.push_back(f_static[m] > 0 ? ms.force[m] / f_static[m] : NAN);
       row.insert(row.end(), ms.deflection.begin(), ms.deflection.end());
-      const GearOperator::BearingForces bf = op.bearing_forces(t, integ.u(), integ.v());
+      op.bearing_forces(t, integ.u(), integ.v(), bf);
       row.insert(row.end(), bf.radial.begin(), bf.radial.end());
       row.insert(row.end(), bf.axial.begin(), bf.axial.end());
       if (sun_x >= 0) row.insert(row.end(), {integ.u()(sun_x), integ.u()(sun_y)});
@@ -221,14 +265,29 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
         bodies[b] = {d, r, rot[b], v, Vec3::Zero(), pos[b] - pos0[b]};
       }
       // Body force field: the resultant of the mesh forces on the body (+F n on gear b).
-      const std::vector<MeshCoupling> mcs = system.assembler().mesh_couplings(config);
+      const std::vector<Vec3> normals = op.mesh_normals(t);
       for (std::size_t m = 0; m < nm; ++m) {
-        bodies[model.meshes[m].body_b].force += ms.force[m] * mcs[m].normal;
-        bodies[model.meshes[m].body_a].force -= ms.force[m] * mcs[m].normal;
+        bodies[model.meshes[m].body_b].force += ms.force[m] * normals[m];
+        bodies[model.meshes[m].body_a].force -= ms.force[m] * normals[m];
       }
       vtk->write(t, bodies, ms.force);
     }
   };
+
+  // Silent nonsense gets a warning on stderr and a line in summary.json.
+  std::vector<std::string> warnings;
+  auto warn = [&warnings](const std::string& what) {
+    log::warn(what);
+    warnings.push_back(what);
+  };
+  if (grid.fastest_mesh_period > 0 && grid.dt > kMaxStepPerMeshPeriod * grid.fastest_mesh_period) {
+    std::ostringstream msg;
+    msg << "transient: the time step " << grid.dt << " s is longer than a fifth of the fastest "
+        << "mesh period (" << grid.fastest_mesh_period
+        << " s): the mesh stiffness variation is not resolved; use at least 5 (default 32) "
+           "steps per mesh period";
+    warn(msg.str());
+  }
 
   Progress progress("transient", grid.steps, grid.duration);
   long step = 0;
@@ -281,6 +340,17 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
 
   // Statistics.
   nlohmann::json j;
+  nlohmann::json separated = nlohmann::json::object();
+  for (std::size_t m = 0; m < nm; ++m) {
+    const double share = recorded_steps > 0 ? double(separated_steps[m]) / recorded_steps : 0.0;
+    separated[model.meshes[m].name] = share;
+    if (share > kLargeSeparatedShare) {
+      std::ostringstream msg;
+      msg << "transient: mesh " << model.meshes[m].name << " was out of contact " << 100 * share
+          << " % of the run (teeth separate: check loads, errors and damping)";
+      warn(msg.str());
+    }
+  }
   nlohmann::json sharing = nullptr;
   if (!model.stages.empty()) {
     const PlanetaryStage& st0 = model.stages[0];
@@ -331,6 +401,7 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   j["duration_s"] = t;
   j["solver"] = s.solver;
   j["strategy"] = s.strategy;
+  j["strategy_used"] = op.strategy();
   j["integrator"] = s.integrator;
   j["rho_inf"] = s.rho_inf;
   j["initial"] = s.initial;
@@ -340,6 +411,8 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   j["max_subdivision_level"] = deepest_level;
   j["factorizations"] = op.factorizations();
   j["interrupted"] = interrupted_run;
+  j["out_of_contact_fraction"] = separated;
+  j["warnings"] = warnings;
   j["static_mesh_force_N"] = f_static;
   nlohmann::json tables = {"transient_time_series.csv"};
   if (!model.stages.empty()) tables.push_back("transient_load_sharing.csv");

@@ -67,8 +67,8 @@ ChildExit poll_finished_child() {
   return r;
 }
 
-void interrupt_child(pid_t pid) {
-  kill(pid, SIGINT);
+void interrupt_child(pid_t pid, int signal) {
+  kill(pid, signal);
 }
 
 }  // namespace hygear::app

@@ -26,7 +26,7 @@ struct ChildExit {
 /// A finished child, if any, without blocking.
 ChildExit poll_finished_child();
 
-/// Sends SIGINT to the child.
-void interrupt_child(pid_t pid);
+/// Sends the stop request (SIGINT, SIGTERM or SIGHUP) to the child.
+void interrupt_child(pid_t pid, int signal);
 
 }  // namespace hygear::app

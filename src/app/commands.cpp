@@ -15,6 +15,7 @@
 #include "core/log.hpp"
 #include "io/case_reader.hpp"
 #include "output/json_file.hpp"
+#include "output/output_folder.hpp"
 
 namespace hygear::app {
 
@@ -22,14 +23,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Creates the output folder and removes a stale summary.json: summary.json is written last,
-// so its presence means the run finished.
+// Creates the output folder and clears what an earlier run wrote there: summary.json is written
+// last, so its presence means the run finished, and no older table can pass for this run's.
 std::string prepare_output(const CommonOptions& opt, const std::string& case_name) {
   const std::string dir = opt.out_dir.empty() ? "results/" + case_name : opt.out_dir;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create output folder " + dir + ": " + ec.message());
-  fs::remove(fs::path(dir) / "summary.json", ec);
+  if (ec) throw OutputError("cannot create output folder " + dir + ": " + ec.message());
+  output::clear_result_files(dir);
   return dir;
 }
 
@@ -89,6 +90,7 @@ void print_dynamic(const nlohmann::json& d) {
 
 int execute(Command command, const CommonOptions& opt) {
   log::set_quiet(opt.quiet);
+  if (command != Command::Check) install_interrupt_handler();  // SIGINT, SIGTERM, SIGHUP
   if (!opt.out_dir.empty() && command != Command::Check) {
     std::error_code ec;  // a stale summary must not outlive a run that fails while reading
     fs::remove(fs::path(opt.out_dir) / "summary.json", ec);
@@ -125,34 +127,53 @@ int execute(Command command, const CommonOptions& opt) {
   if (is_run && !want_static && !want_modal && !want_transient)
     throw InputError(c.file, 0, "analyses",
                      "the case asks for no analysis; add e.g. 'analyses: {static: {}, modal: {}}'");
-  if (want_static) {
+  // A stop request between analyses skips the rest; the transient polls it at every step.
+  if (want_static && !interrupted()) {
     log::info("static load sharing ...");
     summary["static"] = run_static_analysis(system, c.analyses.statics, dir);
     print_static(summary["static"]);
   }
-  if (want_modal) {
+  if (want_modal && !interrupted()) {
     log::info("modal analysis ...");
     summary["modal"] = run_modal_analysis(system, c.analyses.modal, dir);
     print_modal(summary["modal"]);
   }
-  if (want_transient) {
+  if (want_transient && !interrupted()) {
     TransientSettings ts = c.analyses.transient;
     const TransientOptions& to = opt.transient;
-    if (to.duration > 0) ts.duration = to.duration;
-    if (to.revolutions > 0) ts.revolutions = to.revolutions, ts.duration = 0;
-    if (to.dt > 0) ts.dt = to.dt;
-    if (to.steps_per_mesh_period > 0)
+    auto cli = [](const char* option) { return SettingOrigin{"command line", 0, option}; };
+    if (to.duration > 0) {
+      ts.duration = to.duration;
+      ts.duration_origin = cli("--duration");
+    }
+    if (to.revolutions > 0) {
+      ts.revolutions = to.revolutions, ts.duration = 0;
+      ts.revolutions_origin = cli("--revolutions");
+    }
+    if (to.dt > 0) {
+      ts.dt = to.dt;
+      ts.dt_origin = cli("--dt");
+    }
+    if (to.steps_per_mesh_period > 0) {
       ts.steps_per_mesh_period = to.steps_per_mesh_period, ts.dt = 0;
+      ts.steps_origin = cli("--steps-per-mesh-period");
+    }
     if (!to.solver.empty()) ts.solver = to.solver;
     if (!to.strategy.empty()) ts.strategy = to.strategy;
-    install_interrupt_handler();
     log::info("transient analysis ...");
     summary["dynamic"] = run_transient_analysis(system, ts, dir);
     print_dynamic(summary["dynamic"]);
   }
+  summary["interrupted"] = interrupted();
   output::write_json_atomic(dir + "/summary.json", summary);
+  if (interrupted()) {
+    log::warn("stopped by signal " + std::to_string(interrupt_signal()) +
+              " before every analysis finished (\"interrupted\": true in summary.json)");
+    std::printf("results so far in %s (summary.json, INTERRUPTED)\n", dir.c_str());
+    return interrupted_exit_code();
+  }
   std::printf("results in %s (summary.json)\n", dir.c_str());
-  return summary.contains("dynamic") && summary["dynamic"]["interrupted"].get<bool>() ? 130 : 0;
+  return 0;
 }
 
 }  // namespace
@@ -210,6 +231,9 @@ int run_command(Command command, const CommonOptions& opt) {
   } catch (const NumericalError& e) {
     std::cerr << "numerical error: " << e.what() << '\n';
     return 3;
+  } catch (const OutputError& e) {
+    std::cerr << "output error: " << e.what() << '\n';
+    return 5;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 1;

@@ -1,5 +1,7 @@
 // hygear: command-line front end. See `hygear --help` and README.md.
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <string>
 
 #include "app/commands.hpp"
 
@@ -34,16 +36,31 @@ int main(int argc, char** argv) {
       Command::Static, true);
   add("modal", "natural frequencies, mode shapes and types, modal strain energy", Command::Modal,
       true);
+  // CLI11's PositiveNumber lets nan and inf through: a time span or step must be a number.
+  const CLI::Validator finite_positive(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !std::isfinite(v) || v <= 0)
+          return "must be a finite positive number, got '" + text + "'";
+        return {};
+      },
+      "POSITIVE");
   // The transient's time span, step and solver: for transient, run and sweep.
-  auto add_transient_options = [&opt](CLI::App* sub) {
+  auto add_transient_options = [&opt, &finite_positive](CLI::App* sub) {
     CLI::Option* duration =
         sub->add_option("--duration", opt.transient.duration, "simulated time [s]")
-            ->check(CLI::PositiveNumber);
+            ->check(finite_positive);
     sub->add_option("--revolutions", opt.transient.revolutions, "simulated carrier revolutions")
-        ->check(CLI::PositiveNumber)
+        ->check(finite_positive)
         ->excludes(duration);
     CLI::Option* dt =
-        sub->add_option("--dt", opt.transient.dt, "time step [s]")->check(CLI::PositiveNumber);
+        sub->add_option("--dt", opt.transient.dt, "time step [s]")->check(finite_positive);
     sub->add_option("--steps-per-mesh-period", opt.transient.steps_per_mesh_period,
                     "time steps per period of the fastest mesh (default 32)")
         ->check(CLI::Range(4, 100000))
@@ -51,9 +68,10 @@ int main(int argc, char** argv) {
     sub->add_option("--solver", opt.transient.solver, "sparse solver")
         ->check(CLI::IsMember({"cholmod", "umfpack", "klu", "eigen"}));
     sub->add_option("--strategy", opt.transient.strategy,
-                    "refactor the Newton matrix every step, or factor its constant part once and "
-                    "update with the low-rank mesh terms (doc/performance.md)")
-        ->check(CLI::IsMember({"refactor", "low-rank"}));
+                    "Newton matrix: auto (default: dense up to 200 DOFs, low-rank above), dense, "
+                    "refactor (sparse, every step) or low-rank (constant part factored once, "
+                    "meshes by a Woodbury update); doc/performance.md")
+        ->check(CLI::IsMember({"auto", "dense", "refactor", "low-rank"}));
   };
   add_transient_options(
       add("transient", "time integration: dynamic load sharing, dynamic load factors, VTK output",

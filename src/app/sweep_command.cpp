@@ -23,6 +23,7 @@
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "io/case_reader.hpp"
+#include "output/atomic_file.hpp"
 #include "output/json_file.hpp"
 
 namespace hygear::app {
@@ -38,11 +39,6 @@ std::string read_file(const fs::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
 }
 
 // FNV-1a: a stable fingerprint of the case text, so a resumed sweep notices an edited case.
@@ -61,7 +57,7 @@ std::string failure_message(const fs::path& log, const ChildExit& e) {
   while (std::getline(in, line))
     if (line.rfind("error: ", 0) == 0)
       last = line.substr(7);
-    else if (line.rfind("numerical error: ", 0) == 0)
+    else if (line.rfind("numerical error: ", 0) == 0 || line.rfind("output error: ", 0) == 0)
       last = line;
   if (!last.empty()) return last;
   if (e.signal) return "killed by signal " + std::to_string(e.signal) + " (see log.txt)";
@@ -82,7 +78,8 @@ struct Sweep {
     if (fs::exists(d / "summary.json")) {
       try {
         const nlohmann::json j = nlohmann::json::parse(read_file(d / "summary.json"));
-        const bool stopped = j.contains("dynamic") && j["dynamic"].value("interrupted", false);
+        const bool stopped = j.value("interrupted", false) ||
+                             (j.contains("dynamic") && j["dynamic"].value("interrupted", false));
         if (!stopped) {
           p.status = "ok";
           p.results = headline_results(j);
@@ -103,7 +100,7 @@ struct Sweep {
     p.error = why;
     std::error_code ec;
     fs::create_directories(point_dir(p), ec);
-    write_file(point_dir(p) / "error.txt", why + "\n");
+    output::write_text_atomic((point_dir(p) / "error.txt").string(), why + "\n");
   }
 
   void write_table() const { write_sweep_table((dir / "sweep.csv").string(), parameters, points); }
@@ -247,8 +244,8 @@ int run_sweep(const CommonOptions& opt) {
   auto last_table = Clock::now();
   while (true) {
     const bool stop = interrupted();
-    if (stop && !forwarded) {
-      for (const auto& [pid, i] : running) interrupt_child(pid);
+    if (stop && !forwarded) {  // the same signal, once; the loop then waits for every point
+      for (const auto& [pid, i] : running) interrupt_child(pid, interrupt_signal());
       forwarded = true;
     }
     while (!stop && static_cast<int>(running.size()) < jobs && next < sw.points.size()) {
@@ -285,7 +282,8 @@ int run_sweep(const CommonOptions& opt) {
     SweepPointResult& p = sw.points[it->second];
     running.erase(it);
     const fs::path d = sw.point_dir(p);
-    const bool cut = (e.exit_code == 130) || (stop && e.signal != 0);
+    const bool cut =
+        e.exit_code == 130 || e.exit_code == 143 || e.exit_code == 129 || (stop && e.signal != 0);
     if (cut) {
       std::error_code ec;
       fs::remove(d / "summary.json", ec);  // an interrupted point runs again on resume
@@ -343,7 +341,7 @@ int run_sweep(const CommonOptions& opt) {
     if (p.status == "failed" && shown++ < 10)
       std::printf("  %s failed: %s\n", p.point.id().c_str(), p.error.c_str());
   std::printf("results in %s (sweep.csv, summary.json, points/)\n", sw.dir.string().c_str());
-  if (was_interrupted) return 130;
+  if (was_interrupted) return interrupted_exit_code();
   return failed > 0 ? 4 : 0;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Typed errors. Every user-facing failure is one of these; the CLI maps them to exit codes
-// (InputError -> 2, NumericalError -> 3). Programmer errors use assert() instead.
+// (InputError -> 2, NumericalError -> 3, OutputError -> 5). Programmer errors use assert().
 #include <stdexcept>
 #include <string>
 
@@ -33,6 +33,13 @@ class InputError : public std::runtime_error {
 class NumericalError : public std::runtime_error {
  public:
   explicit NumericalError(const std::string& what) : std::runtime_error(printable(what)) {}
+};
+
+/// A result file could not be written completely (disk full, I/O error, no permission): names
+/// the file and the system's reason. The file is never left in place half-written.
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& what) : std::runtime_error(what) {}
 };
 
 }  // namespace hygear

@@ -72,7 +72,7 @@ void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
     t.rho_inf = tr->bounded("rho_inf", 0.9, 0.0, 1.0, "-");
     check_integrator(*tr, t);
     t.solver = tr->choice("solver", "cholmod", {"cholmod", "umfpack", "klu", "eigen"});
-    t.strategy = tr->choice("strategy", "refactor", {"refactor", "low-rank"});
+    t.strategy = tr->choice("strategy", "auto", {"auto", "dense", "refactor", "low-rank"});
     t.contact_loss = tr->boolean("contact_loss", true);
     t.initial = tr->choice("initial", "static", {"static", "rest", "sun-position"});
     if (auto sp = tr->map("sun_position")) {
@@ -87,6 +87,10 @@ void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
       t.vtk_scale = vtk->number("scale", 1.0, Sign::Positive, "-");
       vtk->done();
     }
+    t.duration_origin = tr->origin("duration");
+    t.revolutions_origin = tr->origin("revolutions");
+    t.dt_origin = tr->origin("dt");
+    t.steps_origin = tr->origin("steps_per_mesh_period");
     tr->done();
   }
   an->done();

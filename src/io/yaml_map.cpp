@@ -60,6 +60,15 @@ int YamlMap::line_of(const YAML::Node& n) const {
   return line >= 0 ? line + 1 : 0;
 }
 
+SettingOrigin YamlMap::origin(const std::string& key) const {
+  const std::string full = child_path(key);
+  if (source_->overrides.count(full)) return {"command line", 0, full};
+  int line = line_of(node_);
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.Scalar() == key) line = line_of(it->first);
+  return {source_->file, line, full};
+}
+
 [[noreturn]] void YamlMap::fail(const std::string& key, const std::string& what) const {
   const std::string full = child_path(key);
   auto ov = source_->overrides.find(full);

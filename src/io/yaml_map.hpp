@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "model/analysis_settings.hpp"
+
 namespace hygear::io {
 
 /// Shared by all YamlMaps of one file.
@@ -57,6 +59,10 @@ class YamlMap {
 
   /// Rejects keys that were never read.
   void done() const;
+
+  /// Where key's value comes from (file and line, or the command line for a --set value), for
+  /// checks made after reading.
+  SettingOrigin origin(const std::string& key) const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   [[noreturn]] void fail_here(const std::string& what) const;

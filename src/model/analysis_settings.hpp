@@ -4,6 +4,14 @@
 
 namespace hygear {
 
+/// Where a setting's value came from, for errors found after reading (e.g. a time grid with too
+/// many steps): a case key at file:line, or a command-line option (file "command line").
+struct SettingOrigin {
+  std::string file;
+  int line = 0;
+  std::string key;
+};
+
 struct StaticSettings {
   bool requested = false;
   double carrier_angle = 0;   ///< configuration of the reported equilibrium [rad]
@@ -39,7 +47,7 @@ struct TransientSettings {
   std::string integrator = "newmark";  ///< newmark | hht | generalized-alpha
   double rho_inf = 0.9;  ///< spectral radius at infinite step (hht, generalized-alpha)
   std::string solver = "cholmod";
-  std::string strategy = "refactor";  ///< refactor | low-rank (doc/performance.md)
+  std::string strategy = "auto";  ///< auto | dense | refactor | low-rank (doc/performance.md)
   bool contact_loss = true;
   std::string initial = "static";  ///< static | rest | sun-position
   double sun_x = 0, sun_y = 0;     ///< sun-position initial condition [m]
@@ -47,6 +55,8 @@ struct TransientSettings {
   int output_stride = 1;           ///< write every n-th step to the time-series CSV
   int vtk_stride = 0;              ///< write every n-th step to VTK (0 = no VTK)
   double vtk_scale = 1.0;          ///< displacement magnification in the VTK geometry
+  /// Origins of the values that set the time grid (case keys or command-line options).
+  SettingOrigin duration_origin, revolutions_origin, dt_origin, steps_origin;
 };
 
 struct AnalysisSettings {

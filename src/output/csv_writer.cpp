@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 
 namespace hygear::output {
@@ -22,10 +21,10 @@ std::string quote_cell(const std::string& text) {
 }
 
 CsvWriter::CsvWriter(std::string path, const std::vector<std::string>& header)
-    : path_(std::move(path)), out_(path_ + ".part"), columns_(header.size()) {
-  if (!out_) throw std::runtime_error("cannot write " + path_ + ".part");
+    : path_(std::move(path)), file_(path_), out_(file_.stream()), columns_(header.size()) {
   for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
   out_ << '\n';
+  file_.check();
 }
 
 CsvWriter::~CsvWriter() {
@@ -48,13 +47,13 @@ void CsvWriter::row(const std::vector<std::string>& labels, const std::vector<do
   for (const std::string& l : labels) out_ << (i++ ? "," : "") << quote_cell(l);
   for (double v : values) out_ << (i++ ? "," : "") << format_number(v);
   out_ << '\n';
+  file_.check();
 }
 
 void CsvWriter::close() {
   if (closed_) return;
   closed_ = true;
-  out_.close();
-  std::filesystem::rename(path_ + ".part", path_);
+  file_.commit();
 }
 
 }  // namespace hygear::output

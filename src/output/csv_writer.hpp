@@ -1,10 +1,13 @@
 #pragma once
-// CSV tables with a header naming each quantity and its unit. Rows go to "<path>.part";
-// close() renames it into place, so a reader never sees a half-written table. flush_rows()
-// keeps a long-running table readable (the .part file) while it grows.
-#include <fstream>
+// CSV tables with a header naming each quantity and its unit. Rows go to "<path>.part"
+// (output/atomic_file.hpp); close() renames it into place, so a reader never sees a
+// half-written table. A failed write throws OutputError at the row it happened in (a full disk
+// stops a long run early) and leaves no table in place. The destructor closes a table that an
+// exception left open (the rows written so far stay valid), unless writing had failed.
 #include <string>
 #include <vector>
+
+#include "output/atomic_file.hpp"
 
 namespace hygear::output {
 
@@ -23,7 +26,8 @@ class CsvWriter {
 
  private:
   std::string path_;
-  std::ofstream out_;
+  AtomicFile file_;
+  std::ostream& out_;
   std::size_t columns_;
   bool closed_ = false;
 };

@@ -1,20 +1,14 @@
 #include "output/json_file.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
+
+#include "output/atomic_file.hpp"
 
 namespace hygear::output {
 
 void write_json_atomic(const std::string& path, const nlohmann::json& value) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << value.dump(2) << '\n';
-  }
-  std::filesystem::rename(tmp, path);
+  // dump() throws for text that is not UTF-8 before anything is written.
+  write_text_atomic(path, value.dump(2) + '\n');
 }
 
 nlohmann::json json_number(double v) {

@@ -30,6 +30,9 @@
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include "core/errors.hpp"
+#include "output/atomic_file.hpp"
+
 namespace hygear::output {
 
 namespace fs = std::filesystem;
@@ -77,31 +80,6 @@ std::string xml_escape(const std::string& s) {
     }
   }
   return out;
-}
-
-/// Writes text to path via path.part + rename; throws std::runtime_error naming the path.
-void write_file_atomic(const fs::path& path, const std::string& text) {
-  fs::path tmp = path;
-  tmp += ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("VTK output: cannot open " + tmp.string() + " for writing");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw std::runtime_error("VTK output: write failed for " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error("VTK output: cannot rename " + tmp.string() + " to " + path.string() +
-                             ": " + ec.message());
-  }
 }
 
 /// Outline of one body in its own frame (x, y about its centre, before the rotation). A gear
@@ -235,11 +213,11 @@ VtkSeries::VtkSeries(std::string dir, std::string basename, std::vector<BodyShap
   std::error_code ec;
   fs::create_directories(m.dir, ec);
   if (ec || !fs::is_directory(m.dir))
-    throw std::runtime_error("VTK output: cannot create directory " + m.dir.string() +
-                             (ec ? ": " + ec.message() : std::string()));
+    throw OutputError("VTK output: cannot create directory " + m.dir.string() +
+                      (ec ? ": " + ec.message() : std::string()));
   // An empty, valid collection at once: a stale .pvd of an earlier run in the same folder never
   // lists files that this run is about to overwrite, and an unwritable folder fails here.
-  write_file_atomic(m.pvd_path, m.pvd_text());
+  write_text_atomic(m.pvd_path, m.pvd_text());
 }
 
 VtkSeries::~VtkSeries() = default;
@@ -382,15 +360,15 @@ void VtkSeries::write(double time, const std::vector<BodyState>& bodies,
   writer->SetHeaderTypeToUInt64();
   writer->WriteToOutputStringOn();  // the file itself is written below: temp file + rename
   if (writer->Write() != 1)
-    throw std::runtime_error("VTK output: vtkXMLPolyDataWriter failed for " + path.string());
-  write_file_atomic(path, writer->GetOutputString());
+    throw OutputError("VTK output: vtkXMLPolyDataWriter failed for " + path.string());
+  write_text_atomic(path.string(), writer->GetOutputString());
 
   std::string entries = m.pvd_entries;
   entries += "    <DataSet timestep=\"" + number_text(time) + "\" group=\"\" part=\"0\" file=\"" +
              xml_escape(file) + "\"/>\n";
   std::swap(m.pvd_entries, entries);
   try {
-    write_file_atomic(m.pvd_path, m.pvd_text());
+    write_text_atomic(m.pvd_path, m.pvd_text());
   } catch (...) {
     std::swap(m.pvd_entries, entries);  // the step is not listed: keep the state unchanged
     throw;

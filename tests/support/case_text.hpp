@@ -11,19 +11,24 @@
 
 namespace hygear::test {
 
-inline std::string write_temp_case(const std::string& yaml) {
+/// Reads yaml as a case file: the text goes to a file in a fresh temporary folder (so that the
+/// real reader, with its line-numbered errors, is exercised), removed again whatever happens.
+inline io::Case case_from_yaml(const std::string& yaml,
+                               const std::vector<std::string>& overrides = {}) {
   static std::atomic<int> counter{0};
   const auto dir = std::filesystem::temp_directory_path() /
                    ("hygear-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::filesystem::create_directories(dir);
+  struct RemoveAtExit {
+    std::filesystem::path dir;
+    ~RemoveAtExit() {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+    }
+  } cleanup{dir};
   const auto file = dir / "case.yaml";
   std::ofstream(file) << yaml;
-  return file.string();
-}
-
-inline io::Case case_from_yaml(const std::string& yaml,
-                               const std::vector<std::string>& overrides = {}) {
-  return io::read_case(write_temp_case(yaml), overrides);
+  return io::read_case(file.string(), overrides);
 }
 
 inline std::string source_path(const std::string& relative) {
