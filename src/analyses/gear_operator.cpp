@@ -1,5 +1,6 @@
 #include "analyses/gear_operator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -9,75 +10,109 @@
 namespace hygear {
 
 namespace {
-// Woodbury capacitance matrices with a smaller reciprocal condition number are refused.
-constexpr double kMinCapacitanceRcond = 1e-12;
-// Eigenvalues of W_e below this fraction of the largest are dropped.
-constexpr double kRankDrop = 1e-14;
-
 bool is_planet(const Model& model, int body) {
   return body >= 0 && model.bodies[body].role == BodyRole::Planet;
 }
 
-// Elements whose matrices never change in time: shafts and bearings between bodies whose frames
-// and positions are fixed (not planets, which turn with the carrier).
-bool time_invariant(const Model& model, const Element& e) {
-  switch (e.kind) {
-    case ElementKind::Bearing: {
-      const Bearing& b = model.bearings[e.source];
-      return !is_planet(model, b.body) && !is_planet(model, b.other);
-    }
-    case ElementKind::Shaft: {
-      const Shaft& s = model.shafts[e.source];
-      return !is_planet(model, s.body_a) && !is_planet(model, s.body_b);
-    }
-    default:
-      return false;  // meshes and carrier-frame (inertial) terms
+// Non-mesh elements that turn with a carrier: bearings and shafts of planets. Everything else
+// (bearings and shafts between fixed-axis bodies, carrier-frame terms) never changes.
+bool turns_with_carrier(const Model& model, const Element& e) {
+  if (e.kind == ElementKind::Bearing) {
+    const Bearing& b = model.bearings[e.source];
+    return is_planet(model, b.body) || is_planet(model, b.other);
   }
+  if (e.kind == ElementKind::Shaft) {
+    const Shaft& s = model.shafts[e.source];
+    return is_planet(model, s.body_a) || is_planet(model, s.body_b);
+  }
+  return false;
+}
+
+double dot(const std::vector<int>& dofs, const Vec& g, const Vec& x) {
+  double s = 0;
+  for (std::size_t i = 0; i < dofs.size(); ++i) s += g(static_cast<int>(i)) * x(dofs[i]);
+  return s;
+}
+
+void scatter_add(const std::vector<int>& dofs, double alpha, const Vec& g, Vec& r) {
+  for (std::size_t i = 0; i < dofs.size(); ++i) r(dofs[i]) += alpha * g(static_cast<int>(i));
+}
+
+std::string at_time(double t) {
+  std::ostringstream s;
+  s << "Newton matrix at t = " << t << " s: ";
+  return s.str();
 }
 }  // namespace
 
 GearOperator::GearOperator(const GearSystem& system, GearOperatorOptions options)
     : system_(system), options_(std::move(options)), excitations_(build_mesh_excitations(system)) {
   const Model& model = system_.model();
+  const Assembler& as = system_.assembler();
+  const linsolve::Strategy strategy = linsolve::parse_strategy(options_.strategy);
   const TorqueLoad& in = *model.loads.input;
   input_speed_ = in.speed_rpm * 2 * kPi / 60;
+  input_dof_ = system_.rotation_dof(in.body);
   if (!in.csv_file.empty())
     input_ = excitation::csv_torque(in.csv_file);
   else if (in.amplitude != 0)
     input_ = excitation::sinusoidal_torque(in.torque, in.amplitude, in.frequency_hz, in.phase);
   else
     input_ = excitation::constant_torque(in.torque);
-  // Generator reaction: balances the mean input torque (power balance) unless given.
+  beta_ = model.options.rayleigh_beta;
+
+  // Constant loads: the generator reaction (balancing the mean input torque unless given) and
+  // the damping forces of the nominal rigid motion (bearing dampers to ground, Rayleigh alpha M).
+  const Configuration c0 = Configuration::initial(model);
+  std::vector<Element> els = as.elements(c0);
+  SpMat K, C;
+  as.assemble(els, K, &C);
+  f0_ = -(C * system_.kinematics()) * input_speed_;
   const int out = system_.rotation_dof(model.loads.output->body);
   const double ratio = system_.kinematics()(out);
   const double balancing = -in.torque / ratio;
-  output_mean_ = model.loads.output->torque_given
-                     ? (balancing < 0 ? -1.0 : 1.0) * model.loads.output->torque
-                     : balancing;
-  output_slope_ = model.loads.output->slope;
-  // Damping forces of the nominal rigid motion (bearing dampers to ground, Rayleigh alpha M).
-  SpMat K, C;
-  system_.assembler().assemble(system_.assembler().elements(Configuration::initial(model)), K, &C);
-  drag_ = -(C * system_.kinematics()) * input_speed_;
-  solver_ = linsolve::make_solver(options_.solver);
-  if (options_.strategy == "low-rank") {
-    std::vector<Element> els = system_.assembler().elements(Configuration::initial(model));
-    std::vector<int> support;
-    for (Element& e : els) {
-      varying_.push_back(!time_invariant(model, e));
-      if (!varying_.back()) continue;
-      support.insert(support.end(), e.dofs.begin(), e.dofs.end());
-      e.k.setZero();
-      e.c.setZero();
-    }
-    system_.assembler().assemble(els, K_const_, &C_const_);
-    if (out >= 0 && output_slope_ != 0) C_const_.coeffRef(out, out) += output_slope_;
-    low_rank_ = std::make_unique<LowRankUpdate>(size(), std::move(support));
-  } else if (options_.strategy != "refactor") {
-    throw std::invalid_argument("unknown solver strategy '" + options_.strategy +
-                                "' (valid: refactor, low-rank)");
+  const double output_mean = model.loads.output->torque_given
+                                 ? (balancing < 0 ? -1.0 : 1.0) * model.loads.output->torque
+                                 : balancing;
+  if (out >= 0) f0_(out) += output_mean;
+
+  // M, C0, K0 on the fixed pattern: every element that never changes.
+  const std::size_t nm = model.meshes.size();
+  std::vector<int> moving, support;
+  for (std::size_t e = 0; e < els.size(); ++e) {
+    const bool mesh = els[e].kind == ElementKind::Mesh;
+    if (!mesh && !turns_with_carrier(model, els[e])) continue;
+    support.insert(support.end(), els[e].dofs.begin(), els[e].dofs.end());
+    if (!mesh) moving.push_back(static_cast<int>(e)), element_slots_.push_back(as.slots(e));
+    els[e].k.setZero();
+    els[e].c.setZero();
   }
+  as.assemble(els, K0_, &C0_);
+  if (out >= 0 && model.loads.output->slope != 0)
+    C0_.coeffRef(out, out) += model.loads.output->slope;
+  M_ = as.mass_on_pattern();
+  for (std::size_t m = 0; m < nm; ++m) {
+    mesh_slots_.push_back(as.slots(static_cast<int>(m)));
+    separable_.push_back(options_.contact_loss && model.meshes[m].contact_loss);
+  }
+  terms_ = std::make_unique<TimeVaryingTerms>(system_, excitations_, input_speed_, moving);
+  // Bearing forces (outputs): the fixed ones once, the moving ones from terms_.
+  for (std::size_t b = 0; b < model.bearings.size(); ++b) {
+    const int e = static_cast<int>(nm + b);
+    const auto it = std::find(moving.begin(), moving.end(), e);
+    if (it != moving.end()) {
+      bearing_source_.push_back(-1 - static_cast<int>(it - moving.begin()));
+    } else {
+      bearing_source_.push_back(static_cast<int>(fixed_bearings_.size()));
+      fixed_bearings_.push_back(as.element(e, c0));
+    }
+  }
+  newton_ =
+      std::make_unique<linsolve::NewtonMatrix>(M_, C0_, K0_, std::move(support), strategy,
+                                               options_.solver, !model.options.carrier_frame_terms);
 }
+
+GearOperator::~GearOperator() = default;
 
 std::vector<double> GearOperator::body_rotations(double t) const {
   return system_.body_rotations(input_speed_ * t);
@@ -91,56 +126,137 @@ Configuration GearOperator::configuration(double t) const {
   return system_.configuration_at(carrier_speed * t);
 }
 
-std::vector<GearOperator::MeshPoint> GearOperator::mesh_points(
-    double t, const Vec& u, const Vec& v, const Configuration& config,
-    std::vector<MeshCoupling>& mcs) const {
-  const Model& model = system_.model();
-  mcs = system_.assembler().mesh_couplings(config);
-  const std::vector<double> rot = body_rotations(t);
-  std::vector<MeshPoint> out(mcs.size());
-  for (std::size_t m = 0; m < mcs.size(); ++m) {
-    const MeshExcitation& x = excitations_[m];
-    const double theta = x.theta(t);
-    MeshPoint& p = out[m];
-    p.stiffness = x.stiffness->value(theta);
-    p.error =
-        x.error.value(theta) + mesh_position_error(model, static_cast<int>(m), mcs[m], config, rot);
-    p.deflection = -p.error;
-    for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i) {
-      p.deflection += mcs[m].g(i) * u(mcs[m].dofs[i]);
-      p.rate += mcs[m].g(i) * v(mcs[m].dofs[i]);
-    }
-    p.damping = system_.assembler().mesh_damping(static_cast<int>(m), mcs[m]) * p.stiffness /
-                model.meshes[m].stiffness;
-    const bool may_separate = options_.contact_loss && model.meshes[m].contact_loss;
-    p.contact =
-        !may_separate || (p.deflection > 0 && p.stiffness * p.deflection + p.damping * p.rate > 0);
-  }
-  return out;
+GearOperator::MeshPoint GearOperator::mesh_point(std::size_t m, const Vec& u, const Vec& v) const {
+  const MeshAtTime& x = terms_->meshes()[m];
+  const std::vector<int>& dofs = x.coupling.dofs;
+  MeshPoint p;
+  p.deflection = dot(dofs, x.coupling.g, u) - x.error;
+  p.rate = dot(dofs, x.coupling.g, v);
+  p.contact =
+      !separable_[m] || (p.deflection > 0 && x.stiffness * p.deflection + x.damping * p.rate > 0);
+  p.factor = p.contact ? 1.0 : kSeparatedMeshFactor;
+  return p;
 }
 
-MeshState GearOperator::mesh_state(double t, const Vec& u, const Vec& v) const {
-  std::vector<MeshCoupling> mcs;
-  const std::vector<MeshPoint> pts = mesh_points(t, u, v, configuration(t), mcs);
-  MeshState s;
-  for (const MeshPoint& p : pts) {
-    s.stiffness.push_back(p.stiffness);
-    s.deflection.push_back(p.deflection);
-    s.in_contact.push_back(p.contact);
-    s.force.push_back(p.force());
+void GearOperator::residual(double t, const Vec& u, const Vec& v, const Vec& a, Vec& r) {
+  terms_->update(t);
+  r.noalias() = M_ * a;
+  r.noalias() += C0_ * v;
+  r.noalias() += K0_ * u;
+  r -= f0_;
+  if (input_dof_ >= 0) r(input_dof_) -= input_->value(t);
+  const Model& model = system_.model();
+  for (std::size_t m = 0; m < terms_->meshes().size(); ++m) {
+    const MeshAtTime& x = terms_->meshes()[m];
+    const MeshCoupling& mc = x.coupling;
+    const MeshPoint p = mesh_point(m, u, v);
+    const double kf = x.stiffness * p.factor, cf = x.damping * p.factor;
+    // k (g.q - e) + (c + beta k) g.v along g: elastic force, error load and damping.
+    scatter_add(mc.dofs, kf * (p.deflection + beta_ * p.rate) + cf * p.rate, mc.g, r);
+    const double b2 = model.meshes[m].face_width * model.meshes[m].face_width / 12;
+    if (b2 > 0 && mc.h.squaredNorm() > 0)
+      scatter_add(mc.dofs, kf * b2 * (dot(mc.dofs, mc.h, u) + beta_ * dot(mc.dofs, mc.h, v)), mc.h,
+                  r);
   }
+  for (const ElementAtTime& x : terms_->elements()) {
+    const Element& e = x.element;
+    for (std::size_t i = 0; i < e.dofs.size(); ++i) {
+      double s = 0;
+      for (std::size_t j = 0; j < e.dofs.size(); ++j)
+        s += e.k(i, j) * (u(e.dofs[j]) + beta_ * v(e.dofs[j])) + e.c(i, j) * v(e.dofs[j]);
+      r(e.dofs[i]) += s;
+    }
+  }
+}
+
+void GearOperator::prepare_jacobian(double t, const Vec& u, const Vec& v, double m, double c,
+                                    double k) {
+  terms_->update(t);
+  const Model& model = system_.model();
+  const std::size_t nm = terms_->meshes().size();
+  prepared_t_ = t;
+  prepared_contact_.resize(nm);
+  try {
+    newton_->begin(m, c, k);
+    for (std::size_t i = 0; i < nm; ++i) {
+      const MeshAtTime& x = terms_->meshes()[i];
+      const MeshPoint p = mesh_point(i, u, v);
+      prepared_contact_[i] = p.contact;
+      const double kf = x.stiffness * p.factor, cf = x.damping * p.factor;
+      // Newton share: c (C_m + beta K_m) + k K_m = [(k + c beta) k_m + c c_m] g g^T + ...
+      newton_->add_rank_one(x.coupling.dofs, mesh_slots_[i], x.coupling.g,
+                            (k + c * beta_) * kf + c * cf);
+      const double b2 = model.meshes[i].face_width * model.meshes[i].face_width / 12;
+      if (b2 > 0 && x.coupling.h.squaredNorm() > 0)
+        newton_->add_rank_one(x.coupling.dofs, mesh_slots_[i], x.coupling.h,
+                              (k + c * beta_) * kf * b2);
+    }
+    for (std::size_t i = 0; i < terms_->elements().size(); ++i) {
+      const Element& e = terms_->elements()[i].element;
+      W_ = (k + c * beta_) * e.k;
+      if (c != 0) W_ += c * e.c;
+      newton_->add_block(e.dofs, element_slots_[i], W_);
+    }
+    newton_->factor();
+  } catch (const NumericalError& e) {
+    throw NumericalError(at_time(t) + e.what());
+  }
+}
+
+void GearOperator::solve(const Vec& b, Vec& x) {
+  try {
+    newton_->solve(b, x);
+  } catch (const NumericalError& e) {
+    throw NumericalError(at_time(prepared_t_) + e.what());
+  }
+}
+
+bool GearOperator::correction_is_exact(double t, const Vec& u, const Vec& v) {
+  if (t != prepared_t_ || prepared_contact_.size() != terms_->meshes().size()) return false;
+  terms_->update(t);
+  for (std::size_t m = 0; m < prepared_contact_.size(); ++m)
+    if (mesh_point(m, u, v).contact != prepared_contact_[m]) return false;
+  return true;
+}
+
+void GearOperator::mesh_state(double t, const Vec& u, const Vec& v, MeshState& s) {
+  terms_->update(t);
+  const std::size_t nm = terms_->meshes().size();
+  s.force.resize(nm), s.deflection.resize(nm), s.stiffness.resize(nm), s.in_contact.resize(nm);
+  for (std::size_t m = 0; m < nm; ++m) {
+    const MeshAtTime& x = terms_->meshes()[m];
+    const MeshPoint p = mesh_point(m, u, v);
+    s.stiffness[m] = x.stiffness;
+    s.deflection[m] = p.deflection;
+    s.in_contact[m] = p.contact;
+    s.force[m] = p.contact ? x.stiffness * p.deflection + x.damping * p.rate : 0.0;
+  }
+}
+
+MeshState GearOperator::mesh_state(double t, const Vec& u, const Vec& v) {
+  MeshState s;
+  mesh_state(t, u, v, s);
   return s;
 }
 
-GearOperator::BearingForces GearOperator::bearing_forces(double t, const Vec& u,
-                                                         const Vec& v) const {
-  BearingForces out;
+std::vector<Vec3> GearOperator::mesh_normals(double t) {
+  terms_->update(t);
+  std::vector<Vec3> n;
+  for (const MeshAtTime& x : terms_->meshes()) n.push_back(x.coupling.normal);
+  return n;
+}
+
+void GearOperator::bearing_forces(double t, const Vec& u, const Vec& v, BearingForces& out) {
+  terms_->update(t);
+  const Model& model = system_.model();
   const DofMap& dofs = system_.dofs();
-  const Configuration config = configuration(t);
-  for (const Element& e : elements_at(t, u, v, nullptr)) {
-    if (e.kind != ElementKind::Bearing) continue;
-    const int body = system_.model().bearings[e.source].body;
-    const Mat3 frame = body_frame(system_.model(), body, config);
+  const std::size_t nb = model.bearings.size();
+  out.radial.resize(nb), out.axial.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const int src = bearing_source_[b];
+    const Element& e = src >= 0 ? fixed_bearings_[src] : terms_->elements()[-1 - src].element;
+    const int body = model.bearings[b].body;
+    const Mat3 frame = body_frame(model, body, terms_->configuration());
     Vec3 f = Vec3::Zero();  // fixed frame, on the body (the spring pulls it back: -k u)
     for (std::size_t i = 0; i < e.dofs.size(); ++i) {
       if (dofs.body_of(e.dofs[i]) != body) continue;
@@ -151,114 +267,15 @@ GearOperator::BearingForces GearOperator::bearing_forces(double t, const Vec& u,
         gi += e.k(i, j) * u(e.dofs[j]) + (e.c.size() ? e.c(i, j) * v(e.dofs[j]) : 0.0);
       f -= gi * frame.col(axis);
     }
-    out.radial.push_back(std::hypot(f.x(), f.y()));
-    out.axial.push_back(f.z());
+    out.radial[b] = std::hypot(f.x(), f.y());
+    out.axial[b] = f.z();
   }
+}
+
+GearOperator::BearingForces GearOperator::bearing_forces(double t, const Vec& u, const Vec& v) {
+  BearingForces out;
+  bearing_forces(t, u, v, out);
   return out;
-}
-
-std::vector<Element> GearOperator::elements_at(double t, const Vec& u, const Vec& v, Vec* f) const {
-  const Model& model = system_.model();
-  const Configuration config = configuration(t);
-  std::vector<MeshCoupling> mcs;
-  const std::vector<MeshPoint> pts = mesh_points(t, u, v, config, mcs);
-  std::vector<double> factor(mcs.size());
-  if (f) {
-    *f = drag_;
-    const int in = system_.rotation_dof(model.loads.input->body);
-    const int out = system_.rotation_dof(model.loads.output->body);
-    if (in >= 0) (*f)(in) += input_->value(t);
-    if (out >= 0) (*f)(out) += output_mean_;
-  }
-  for (std::size_t m = 0; m < mcs.size(); ++m) {
-    factor[m] = pts[m].stiffness / model.meshes[m].stiffness *
-                (pts[m].contact ? 1.0 : kSeparatedMeshFactor);
-    if (!f) continue;
-    // Error load k(t) e(t) g (K q - this = the mesh's elastic force).
-    const double load = model.meshes[m].stiffness * factor[m] * pts[m].error;
-    for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i) (*f)(mcs[m].dofs[i]) += load * mcs[m].g(i);
-  }
-  return system_.assembler().elements(config, factor);
-}
-
-void GearOperator::assemble(double t, const Vec& u, const Vec& v, SpMat& K, SpMat& C,
-                            Vec& f) const {
-  const int out = system_.rotation_dof(system_.model().loads.output->body);
-  system_.assembler().assemble(elements_at(t, u, v, &f), K, &C);
-  if (out >= 0 && output_slope_ != 0) C.coeffRef(out, out) += output_slope_;
-}
-
-void GearOperator::residual(double t, const Vec& u, const Vec& v, const Vec& a, Vec& r) {
-  SpMat K, C;
-  Vec f;
-  assemble(t, u, v, K, C, f);
-  r = system_.assembler().mass() * a + C * v + K * u - f;
-}
-
-void GearOperator::prepare_jacobian(double t, const Vec& u, const Vec& v, double m, double c,
-                                    double k) {
-  if (low_rank_) return prepare_low_rank(t, u, v, m, c, k);
-  SpMat K, C;
-  Vec f;
-  assemble(t, u, v, K, C, f);
-  const SpMat J = m * system_.assembler().mass() + c * C + k * K;
-  try {
-    if (!analysed_) solver_->analyze_pattern(J), analysed_ = true;
-    solver_->factorize(J);
-  } catch (const NumericalError& e) {
-    std::ostringstream msg;
-    msg << "Newton matrix at t = " << t << " s: " << e.what();
-    throw NumericalError(msg.str());
-  }
-}
-
-void GearOperator::prepare_low_rank(double t, const Vec& u, const Vec& v, double m, double c,
-                                    double k) {
-  prepared_t_ = t;
-  if (!base_valid_ || m != base_m_ || c != base_c_ || k != base_k_) {
-    base_valid_ = false;
-    const SpMat J0 = m * system_.assembler().mass() + c * C_const_ + k * K_const_;
-    try {
-      if (!analysed_) solver_->analyze_pattern(J0), analysed_ = true;
-      solver_->factorize(J0);
-    } catch (const NumericalError& e) {
-      std::ostringstream msg;
-      msg << "time-invariant part J0 of the Newton matrix at t = " << t << " s: " << e.what();
-      throw NumericalError(msg.str());
-    }
-    low_rank_->set_base(*solver_);
-    base_valid_ = true, base_m_ = m, base_c_ = c, base_k_ = k;
-  }
-  const std::vector<Element> els = elements_at(t, u, v, nullptr);
-  const double beta = system_.model().options.rayleigh_beta;
-  low_rank_->clear();
-  for (std::size_t i = 0; i < els.size(); ++i) {
-    if (!varying_[i]) continue;
-    const Element& e = els[i];
-    // Newton matrix share: c (C_e + beta K_e) + k K_e (Rayleigh beta acts per element).
-    Mat W = (k + c * beta) * e.k;
-    if (c != 0 && e.c.size() > 0) W += c * e.c;
-    low_rank_->add(e.dofs, W, kRankDrop);
-  }
-  const double rc = low_rank_->factor();
-  if (!(rc >= kMinCapacitanceRcond)) {
-    std::ostringstream msg;
-    msg << "Newton matrix at t = " << t << " s: low-rank update (rank " << low_rank_->rank()
-        << ") has an ill-conditioned capacitance matrix (rcond " << rc
-        << "); use the refactor strategy";
-    throw NumericalError(msg.str());
-  }
-}
-
-Vec GearOperator::solve(const Vec& b) {
-  if (!low_rank_) return solver_->solve(b);
-  Vec x = low_rank_->solve(b);
-  if (!x.allFinite()) {
-    std::ostringstream msg;
-    msg << "Newton matrix at t = " << prepared_t_ << " s: low-rank solve is not finite";
-    throw NumericalError(msg.str());
-  }
-  return x;
 }
 
 }  // namespace hygear

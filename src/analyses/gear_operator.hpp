@@ -4,33 +4,35 @@
 //   M q'' + C(t) q' + K(t, q) q = f(t) + sum_m k_m(t) e_m(t) g_m(t) - C v_kin omega_in,
 // with k_m(t) = k(theta_m(t)) (mesh stiffness variation), e_m(t) the transmission error, g_m(t)
 // the line-of-action coupling at the current carrier angle omega_c t, and contact loss (a mesh
-// never pulls: k_m -> 0 while g.q - e < 0). The Newton matrix m M + c C + k K_t lives on the
-// assembler's fixed pattern: the symbolic analysis happens once, a numeric factorization per
-// prepare_jacobian() ("refactor" strategy).
-// "low-rank" strategy: J = J0 + sum_e W_e, J0 = m M + c C_c + k K_c from the elements that never
-// change in time (shafts and bearings between non-planet bodies, output slope, Rayleigh alpha M),
-// factored once per distinct (m, c, k); the time-varying elements (meshes, planet bearings,
-// carrier-frame terms) W_e = c C_e + k K_e enter by a Woodbury update (low_rank_update.hpp).
+// never pulls: k_m -> 0 while g.q - e < 0).
+// A step costs what changes in it (doc/performance.md): everything that never changes (inertia,
+// shafts and bearings between non-planet bodies, carrier-frame terms, Rayleigh damping, the
+// generator's slope) is assembled once into M, C0, K0 on the assembler's fixed pattern; per
+// instant only the meshes and the elements turning with a carrier are evaluated
+// (time_varying_terms.hpp). The residual is
+//   r = M a + C0 v + K0 q - f0(t) + sum_m [k_m (g.q - e + beta g.v) + c_m g.v] g
+//       + sum_m k_m b^2/12 (h.q + beta h.v) h + sum_e (K_e q + (C_e + beta K_e) v)
+// (meshes rank one each), and the Newton matrix J = m M + c C + k K is J0(m, c, k) plus those
+// terms, factored by the strategy of linsolve/newton_matrix.hpp.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "analyses/gear_system.hpp"
-#include "analyses/low_rank_update.hpp"
 #include "analyses/mesh_excitation.hpp"
+#include "analyses/time_varying_terms.hpp"
 #include "excitation/loads_in_time.hpp"
 #include "integrators/second_order_operator.hpp"
-#include "linsolve/sparse_solver.hpp"
+#include "linsolve/newton_matrix.hpp"
 
 namespace hygear {
 
 struct GearOperatorOptions {
   bool contact_loss = true;
   std::string solver = "cholmod";
-  /// "refactor": factor J at every prepare_jacobian(); "low-rank": factor the time-invariant
-  /// part J0 once per (m, c, k) and apply the time-varying elements by a Woodbury update.
-  /// The constructor throws std::invalid_argument for any other value.
-  std::string strategy = "refactor";
+  /// "auto" (dense for small models, low-rank above), "dense", "refactor", "low-rank"
+  /// (linsolve/newton_matrix.hpp). The constructor throws std::invalid_argument otherwise.
+  std::string strategy = "auto";
 };
 
 /// State of every mesh at one instant.
@@ -44,68 +46,71 @@ struct MeshState {
 class GearOperator : public SecondOrderOperator {
  public:
   GearOperator(const GearSystem& system, GearOperatorOptions options);
+  ~GearOperator() override;
 
   int size() const override { return system_.dofs().size(); }
   void residual(double t, const Vec& u, const Vec& v, const Vec& a, Vec& r) override;
   void prepare_jacobian(double t, const Vec& u, const Vec& v, double m, double c,
                         double k) override;
-  Vec solve(const Vec& b) override;
+  void solve(const Vec& b, Vec& x) override;
+  /// The contact state of every mesh at (t, u, v) is the one J was prepared with.
+  bool correction_is_exact(double t, const Vec& u, const Vec& v) override;
 
-  MeshState mesh_state(double t, const Vec& u, const Vec& v) const;
+  MeshState mesh_state(double t, const Vec& u, const Vec& v);
+  /// The same into s (vectors reused: no allocation after the first call).
+  void mesh_state(double t, const Vec& u, const Vec& v, MeshState& s);
   /// Force of every bearing on its body at (t, u, v): radial magnitude (in the transverse
   /// plane) and axial component [N], from the bearing element's k u + c v.
   struct BearingForces {
     std::vector<double> radial, axial;
   };
-  BearingForces bearing_forces(double t, const Vec& u, const Vec& v) const;
+  void bearing_forces(double t, const Vec& u, const Vec& v, BearingForces& out);
+  BearingForces bearing_forces(double t, const Vec& u, const Vec& v);
   Configuration configuration(double t) const;
+  /// Line-of-action normal of every mesh at t (fixed frame).
+  std::vector<Vec3> mesh_normals(double t);
   const std::vector<MeshExcitation>& excitations() const { return excitations_; }
   /// Input torque applied at time t [N m].
   double input_torque(double t) const { return input_->value(t); }
-  /// Numeric factorizations so far (of J for "refactor", of J0 for "low-rank").
-  int factorizations() const { return solver_->factorizations(); }
-  /// Rank r of the last low-rank update (0 for "refactor").
-  int update_rank() const { return low_rank_ ? low_rank_->rank() : 0; }
+  /// Numeric factorizations so far (of J for dense / refactor, of J0 for low-rank).
+  int factorizations() const { return newton_->factorizations(); }
+  /// Rank r of the last low-rank update (0 for the other strategies).
+  int update_rank() const { return newton_->update_rank(); }
+  /// The strategy in use ("auto" resolved).
+  std::string strategy() const { return linsolve::strategy_name(newton_->strategy()); }
   /// Nominal rotation angle of every body at time t [rad].
   std::vector<double> body_rotations(double t) const;
 
  private:
-  /// One mesh at (t, u, v): k(theta), total error e, deflection d = g.q - e, its rate g.v,
-  /// damping c(t), and the contact state: with contact loss the mesh pushes only, F =
-  /// max(0, k d + c d') while d > 0, and F = 0 when d <= 0.
+  /// One mesh at (t, u, v): deflection d = g.q - e, its rate g.v, the contact state (with
+  /// contact loss the mesh pushes only: F = max(0, k d + c d') while d > 0, F = 0 otherwise)
+  /// and the factor of its stiffness and damping (1 in contact, kSeparatedMeshFactor apart).
   struct MeshPoint {
-    double stiffness = 0, error = 0, deflection = 0, rate = 0, damping = 0;
+    double deflection = 0, rate = 0, factor = 1;
     bool contact = true;
-    double force() const { return contact ? stiffness * deflection + damping * rate : 0.0; }
   };
-  /// Evaluates every mesh at (t, u, v); fills mcs with the couplings at config.
-  std::vector<MeshPoint> mesh_points(double t, const Vec& u, const Vec& v,
-                                     const Configuration& config,
-                                     std::vector<MeshCoupling>& mcs) const;
-  // Assembles K, C at (t, u, v) with its contact state, and the load vector.
-  void assemble(double t, const Vec& u, const Vec& v, SpMat& K, SpMat& C, Vec& f) const;
-  // Elements at (t, u, v) with the mesh factors of its contact state; adds the error loads to
-  // f when f is not null.
-  std::vector<Element> elements_at(double t, const Vec& u, const Vec& v, Vec* f) const;
-  void prepare_low_rank(double t, const Vec& u, const Vec& v, double m, double c, double k);
+  MeshPoint mesh_point(std::size_t m, const Vec& u, const Vec& v) const;
 
   const GearSystem& system_;
   GearOperatorOptions options_;
   std::vector<MeshExcitation> excitations_;
   std::unique_ptr<excitation::TorqueSignal> input_;
-  double output_mean_ = 0;  ///< magnitude of the mean generator torque [N m]
-  double output_slope_ = 0;
   double input_speed_ = 0;  ///< [rad/s]
-  Vec drag_;                ///< -C v_kin omega_in, the damping force of the nominal motion
-  std::unique_ptr<linsolve::SparseSolver> solver_;
-  bool analysed_ = false;
-  // "low-rank" strategy.
-  std::vector<bool> varying_;  ///< per element (elements() order): changes in time
-  SpMat K_const_, C_const_;    ///< K_c, C_c of the time-invariant elements
-  bool base_valid_ = false;
-  double base_m_ = 0, base_c_ = 0, base_k_ = 0;  ///< (m, c, k) of the factored J0
+  int input_dof_ = -1;
+  double beta_ = 0;  ///< Rayleigh beta
+  SpMat M_, C0_, K0_;
+  Vec f0_;  ///< constant loads: -C v_kin omega_in (drag of the nominal motion), generator torque
+  std::vector<bool> separable_;               ///< per mesh: may lose contact
+  std::vector<std::vector<int>> mesh_slots_;  ///< per mesh: pattern slots of its block
+  std::vector<std::vector<int>> element_slots_;
+  std::vector<Element> fixed_bearings_;  ///< bearings that never change (for their forces)
+  std::vector<int> bearing_source_;      ///< per bearing: index in fixed_bearings_ (>= 0) or
+                                         ///< -1 - index in terms_.elements()
+  std::unique_ptr<TimeVaryingTerms> terms_;
+  std::unique_ptr<linsolve::NewtonMatrix> newton_;
+  std::vector<bool> prepared_contact_;
   double prepared_t_ = 0;
-  std::unique_ptr<LowRankUpdate> low_rank_;
+  Mat W_;  ///< workspace: one element's share of J
 };
 
 }  // namespace hygear

@@ -1,5 +1,7 @@
 #include "analyses/gear_system.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
@@ -100,10 +102,16 @@ std::vector<double> GearSystem::body_rotations(double input_angle) const {
 
 Configuration GearSystem::configuration_at(double carrier_angle) const {
   Configuration c = Configuration::initial(model_);
-  if (model_.stages.empty()) return c;
+  configuration_at(carrier_angle, c);
+  return c;
+}
+
+void GearSystem::configuration_at(double carrier_angle, Configuration& c) const {
+  std::fill(c.carrier_angle.begin(), c.carrier_angle.end(), 0.0);
+  if (model_.stages.empty()) return;
   if (!has_kinematics()) {
     c.carrier_angle[0] = carrier_angle;
-    return c;
+    return;
   }
   const int c0 = rotation_dof(model_.stages[0].carrier);
   const double ratio = c0 >= 0 ? kinematics_(c0) : 0.0;
@@ -112,7 +120,6 @@ Configuration GearSystem::configuration_at(double carrier_angle) const {
     const int d = rotation_dof(model_.stages[s].carrier);
     c.carrier_angle[s] = d >= 0 ? kinematics_(d) * input : 0.0;
   }
-  return c;
 }
 
 std::string describe_null_space(const SpMat& K, const DofMap& dofs) {

@@ -29,6 +29,8 @@ class GearSystem {
   std::vector<double> body_rotations(double input_angle) const;
   /// Configuration when the first stage's carrier has turned by carrier_angle [rad].
   Configuration configuration_at(double carrier_angle) const;
+  /// The same into c (sized for the model's stages; no allocation).
+  void configuration_at(double carrier_angle, Configuration& c) const;
 
   /// DOF of a body's rotation about its axis, or -1.
   int rotation_dof(int body) const { return dofs_->index(body, Axis::RZ); }

@@ -221,6 +221,29 @@ std::vector<Element> Assembler::elements(const Configuration& config,
   return out;
 }
 
+Element Assembler::element(int index, const Configuration& config) const {
+  const int nm = static_cast<int>(model_.meshes.size());
+  const int nb = static_cast<int>(model_.bearings.size());
+  const int ns = static_cast<int>(model_.shafts.size());
+  if (index < nm) {
+    const MeshCoupling mc = mesh_coupling(model_, dofs_, index, config, flank(index));
+    return mesh_element(index, mc, 1.0);
+  }
+  if (index < nm + nb) return bearing_element(index - nm, config);
+  if (index < nm + nb + ns) return shaft_element(index - nm - nb, config);
+  std::vector<Element> inertial;
+  add_carrier_frame_terms(config, inertial);
+  return inertial.at(index - nm - nb - ns);
+}
+
+SpMat Assembler::mass_on_pattern() const {
+  SpMat M = pattern_;
+  for (int k = 0; k < mass_.outerSize(); ++k)
+    for (SpMat::InnerIterator it(mass_, k); it; ++it) M.coeffRef(it.row(), it.col()) += it.value();
+  assert(M.nonZeros() == pattern_.nonZeros());
+  return M;
+}
+
 void Assembler::assemble(const std::vector<Element>& els, SpMat& K, SpMat* C) const {
   assert(els.size() == slots_.size());
   K = pattern_;

@@ -33,8 +33,20 @@ class Assembler {
   std::vector<Element> elements(const Configuration& config,
                                 const std::vector<double>& mesh_factor = {}) const;
 
+  /// One element of elements(config), by its position in that list (meshes, bearings, shafts,
+  /// carrier-frame terms), without building the others.
+  Element element(int index, const Configuration& config) const;
+
   /// Scatters elements (as returned by elements()) onto the pattern. C may be null.
   void assemble(const std::vector<Element>& elements, SpMat& K, SpMat* C) const;
+
+  /// The fixed pattern (every structural entry, values zero) shared by K, C and mass_on_pattern().
+  const SpMat& pattern() const { return pattern_; }
+  /// The mass matrix with the pattern's structure (explicit zeros kept).
+  SpMat mass_on_pattern() const;
+  /// Positions in the pattern's value array of element `index`'s (dofs x dofs) block,
+  /// column-major: slots(e)[j * d + i] for row dofs[i], column dofs[j].
+  const std::vector<int>& slots(int index) const { return slots_[index]; }
 
   /// Effective mass of a mesh coordinate: m_eq = 1 / (g^T M^-1 g).
   double mesh_effective_mass(const MeshCoupling& coupling) const;

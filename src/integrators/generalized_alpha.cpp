@@ -38,14 +38,6 @@ bool in_closed_range(double x, double lo, double hi) {
   return x >= lo && x <= hi;  // false for NaN
 }
 
-/// The trial state of a step for a given a_{n+1}: the Newmark update and the alpha-weighted
-/// evaluation point of the balance.
-struct Trial {
-  Vec u1, v1;      // u_{n+1}, v_{n+1}
-  Vec u_af, v_af;  // (1 - af) x_{n+1} + af x_n
-  Vec a_am;        // (1 - am) a_{n+1} + am a_n
-};
-
 }  // namespace
 
 // --- parameters -----------------------------------------------------------------------------
@@ -152,7 +144,9 @@ void GeneralizedAlpha::initialize(SecondOrderOperator& op, double t0, const Vec&
     throw NumericalError("initial force F(u0, v0, t0) is not finite at t = " + num(t0, 10) + " s");
   }
   op.prepare_jacobian(t0, u0, v0, 1.0, 0.0, 0.0);
-  Vec a0 = -op.solve(r);
+  Vec a0(n);
+  op.solve(r, a0);
+  a0 = -a0;
   if (a0.size() != n || !a0.allFinite()) {
     throw NumericalError("initial acceleration M^-1 (-F(u0, v0, t0)) is not finite at t = " +
                          num(t0, 10) + " s (singular mass matrix?)");
@@ -191,18 +185,23 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
   const double t_af = t + (1 - af) * h;
   // Newton matrix coefficients: d(balance)/d(a_{n+1}).
   const double cm = 1 - am, cc = (1 - af) * gamma * h, ck = (1 - af) * beta * h * h;
-  // Parts of the Newmark update that do not depend on a_{n+1}.
-  const Vec u_pred = u_ + h * v_ + (h * h * (0.5 - beta)) * a_;
-  const Vec v_pred = v_ + (h * (1 - gamma)) * a_;
+  // Parts of the Newmark update that do not depend on a_{n+1} (workspaces: no allocation once
+  // sized).
+  Work& w = work_;
+  w.u_pred = u_ + h * v_ + (h * h * (0.5 - beta)) * a_;
+  w.v_pred = v_ + (h * (1 - gamma)) * a_;
 
-  Trial s;
+  // The trial state for a_{n+1} = a1: u_{n+1}, v_{n+1} and the alpha-weighted evaluation point.
+  auto trial = [&](const Vec& a1) {
+    w.u1 = w.u_pred + (beta * h * h) * a1;
+    w.v1 = w.v_pred + (gamma * h) * a1;
+    w.u_af = (1 - af) * w.u1 + af * u_;
+    w.v_af = (1 - af) * w.v1 + af * v_;
+  };
   auto evaluate = [&](const Vec& a1, Vec& r) {
-    s.u1 = u_pred + (beta * h * h) * a1;
-    s.v1 = v_pred + (gamma * h) * a1;
-    s.u_af = (1 - af) * s.u1 + af * u_;
-    s.v_af = (1 - af) * s.v1 + af * v_;
-    s.a_am = (1 - am) * a1 + am * a_;
-    op.residual(t_af, s.u_af, s.v_af, s.a_am, r);
+    trial(a1);
+    w.a_am = (1 - am) * a1 + am * a_;
+    op.residual(t_af, w.u_af, w.v_af, w.a_am, r);
   };
   auto fail_not_finite = [&](const std::string& what, int iteration) {
     throw NumericalError(what + " is not finite at " + where(t, h) + " in Newton iteration " +
@@ -210,8 +209,10 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
   };
 
   const double a_n_norm = a_.norm();
-  Vec a1 = a_;  // predictor a_{n+1} = a_n
-  Vec r(n);
+  Vec& a1 = w.a1;
+  a1 = a_;  // predictor a_{n+1} = a_n
+  Vec& r = w.r;
+  r.resize(n);
   StepReport report;
   double r1_norm = 0;     // predictor residual
   double load_norm = -1;  // ||F(0, 0, t_af)||, evaluated on demand
@@ -246,18 +247,26 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
 
     // Linear operators: J does not depend on the iterate, prepare it once per step. Otherwise
     // at the current iterate; the operator decides whether that needs a refactorization.
-    if (k == 1 || !newton_.linear) op.prepare_jacobian(t_af, s.u_af, s.v_af, cm, cc, ck);
-    const Vec delta = -op.solve(r);
+    if (k == 1 || !newton_.linear) op.prepare_jacobian(t_af, w.u_af, w.v_af, cm, cc, ck);
+    Vec& delta = w.delta;
+    op.solve(r, delta);  // delta = J^{-1} r; the correction is -delta
     if (delta.size() != n || !delta.allFinite()) {
       fail_not_finite("Newton correction (singular Newton matrix?)", k);
     }
-    a1 += delta;
+    a1 -= delta;
     report.newton_iterations = k;
     const double scale = std::max({a1.norm(), a_n_norm, kTiny});
     report.correction_norm = delta.norm() / scale;
 
     if (newton_.linear) {
       converged = true;  // one correction solves an affine balance exactly
+      break;
+    }
+    // Exact correction (3): the operator is affine between the iterate J was prepared at and
+    // the new one (a gear mesh whose contact state did not change): the balance is solved.
+    trial(a1);
+    if (op.correction_is_exact(t_af, w.u_af, w.v_af)) {
+      converged = true;
       break;
     }
     // Correction test (1).
@@ -276,14 +285,14 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
   }
 
   // Final state from the converged a_{n+1} (the last correction has not been evaluated yet).
-  Vec u1 = u_pred + (beta * h * h) * a1;
-  Vec v1 = v_pred + (gamma * h) * a1;
-  if (!u1.allFinite() || !v1.allFinite() || !a1.allFinite()) {
+  w.u1 = w.u_pred + (beta * h * h) * a1;
+  w.v1 = w.v_pred + (gamma * h) * a1;
+  if (!w.u1.allFinite() || !w.v1.allFinite() || !a1.allFinite()) {
     throw NumericalError("state is not finite at " + where(t, h) + " after the step");
   }
-  u_ = std::move(u1);
-  v_ = std::move(v1);
-  a_ = std::move(a1);
+  u_.swap(w.u1);
+  v_.swap(w.v1);
+  a_.swap(a1);
   return report;
 }
 

@@ -43,6 +43,9 @@ struct IntegratorParameters {
 ///      predictor residual of the step) or, from the third iteration on,
 ///      ||r|| <= tolerance * ||F(0, 0, t_{n+1-af})|| (the applied load; one extra residual call
 ///      per step, made only when needed).
+///  (3) after a correction, the operator reports it exact (SecondOrderOperator::
+///      correction_is_exact: F affine between the two iterates, e.g. no contact changed): one
+///      solve per step and no second residual.
 /// All norms are Euclidean.
 struct NewtonSettings {
   int max_iterations = 20;   ///< >= 1
@@ -112,6 +115,10 @@ class GeneralizedAlpha {
 
   NewtonSettings newton_;
   Vec u_, v_, a_;
+  /// Workspaces of step(): sized once, reused every step.
+  struct Work {
+    Vec u_pred, v_pred, u1, v1, u_af, v_af, a_am, a1, r, delta;
+  } work_;
 };
 
 }  // namespace hygear

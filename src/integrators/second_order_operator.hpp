@@ -19,8 +19,16 @@ class SecondOrderOperator {
   /// whether this needs a new numeric factorization (its refactorisation policy).
   virtual void prepare_jacobian(double t, const Vec& u, const Vec& v, double m, double c,
                                 double k) = 0;
-  /// x = J^{-1} b with the last prepared J.
-  virtual Vec solve(const Vec& b) = 0;
+  /// x = J^{-1} b with the last prepared J (x is resized if needed).
+  virtual void solve(const Vec& b, Vec& x) = 0;
+  /// True when F is affine in (u, v) on a region holding both the point of the last
+  /// prepare_jacobian() and (u, v) at the same t, with that J as its exact derivative: a Newton
+  /// correction from there has then solved the balance, and no residual needs checking (a
+  /// gear mesh whose contact state did not change). The default, false, is always safe.
+  virtual bool correction_is_exact(double t, const Vec& u, const Vec& v) {
+    (void)t, (void)u, (void)v;
+    return false;
+  }
 };
 
 }  // namespace hygear

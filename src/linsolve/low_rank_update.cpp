@@ -1,4 +1,4 @@
-#include "analyses/low_rank_update.hpp"
+#include "linsolve/low_rank_update.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -58,15 +58,17 @@ LowRankUpdate::LowRankUpdate(int n, std::vector<int> support)
 void LowRankUpdate::set_base(const linsolve::SparseSolver& base) {
   base_ = &base;
   const int d = support_size();
-  Z_.resize(n_, d);
+  store_z_ = static_cast<double>(n_) * d <= kMaxStoredZ;
+  if (store_z_) Z_.resize(n_, d);
+  G_.resize(d, d);
   Vec e = Vec::Zero(n_);
   for (int j = 0; j < d; ++j) {
     e(support_[j]) = 1.0;
-    Z_.col(j) = base.solve(e);
+    const Vec z = base.solve(e);
     e(support_[j]) = 0.0;
+    if (store_z_) Z_.col(j) = z;
+    for (int i = 0; i < d; ++i) G_(i, j) = z(support_[i]);
   }
-  G_.resize(d, d);
-  for (int i = 0; i < d; ++i) G_.row(i) = Z_.row(support_[i]);
 }
 
 void LowRankUpdate::clear() {
@@ -106,16 +108,46 @@ double LowRankUpdate::factor() {
   return std::isfinite(rc) ? rc : 0.0;
 }
 
-Vec LowRankUpdate::solve(const Vec& b) const {
-  if (!base_) throw std::logic_error("LowRankUpdate: no factored base matrix");
-  Vec x = base_->solve(b);
-  if (r_ == 0) return x;
+void LowRankUpdate::add_rank_one(const std::vector<int>& dofs, const Vec& g, double alpha) {
+  if (alpha == 0) return;
   const int d = support_size();
-  Vec yd(d);
-  for (int i = 0; i < d; ++i) yd(i) = x(support_[i]);
-  const Vec s = lu_.solve(V_.leftCols(r_).transpose() * yd);
-  x.noalias() -= Z_ * (U_.leftCols(r_) * s);
+  if (U_.rows() != d || U_.cols() < r_ + 1) {
+    const int cap = std::max<int>(2 * (r_ + 1), 16);
+    U_.conservativeResize(d, cap), V_.conservativeResize(d, cap);
+  }
+  U_.col(r_).setZero(), V_.col(r_).setZero();
+  const double root = std::sqrt(std::abs(alpha)), sign = alpha < 0 ? -1.0 : 1.0;
+  for (std::size_t i = 0; i < dofs.size(); ++i) {
+    const int l = local_[dofs[i]];
+    if (l < 0) throw std::logic_error("LowRankUpdate: DOF outside the support");
+    U_(l, r_) += root * g(static_cast<int>(i));
+    V_(l, r_) += sign * root * g(static_cast<int>(i));
+  }
+  ++r_;
+}
+
+Vec LowRankUpdate::solve(const Vec& b) const {
+  Vec x(n_);
+  solve(b, x);
   return x;
+}
+
+void LowRankUpdate::solve(const Vec& b, Vec& x) const {
+  if (!base_) throw std::logic_error("LowRankUpdate: no factored base matrix");
+  x = base_->solve(b);
+  if (r_ == 0) return;
+  const int d = support_size();
+  yd_.resize(d);
+  for (int i = 0; i < d; ++i) yd_(i) = x(support_[i]);
+  s_ = lu_.solve(V_.leftCols(r_).transpose() * yd_);
+  us_.noalias() = U_.leftCols(r_) * s_;
+  if (store_z_) {
+    x.noalias() -= Z_ * us_;
+    return;
+  }
+  rhs_ = b;  // J0 x = b - E_D U_D s
+  for (int i = 0; i < d; ++i) rhs_(support_[i]) -= us_(i);
+  x = base_->solve(rhs_);
 }
 
 }  // namespace hygear

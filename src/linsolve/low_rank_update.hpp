@@ -13,6 +13,8 @@
 // Every U_e lives on the fixed DOF set D (the union of the elements' DOFs, d = |D| << n), so
 // Z = Z_D U_D with Z_D = J0^{-1} E_D computed once per factorization of J0 (d solves), and
 // S = I + V_D^T G U_D with G = E_D^T Z_D (d x d): updating W costs no sparse solve at all.
+// When Z_D (n x d, dense) would be large (n d > kMaxStoredZ), only G is kept and a solve makes
+// two solves with J0: x = J0^{-1} (b - E_D U_D S^{-1} V_D^T y_D), y = J0^{-1} b.
 #include <vector>
 
 #include "core/types.hpp"
@@ -23,6 +25,9 @@ namespace hygear {
 /// W = U V^T (W square, small, dense); terms below rel_drop * max are left out (U, V may have
 /// zero columns, e.g. for W = 0).
 void low_rank_factor(const Mat& W, double rel_drop, Mat& U, Mat& V);
+
+/// Largest n d for which Z_D = J0^{-1} E_D is stored (8 bytes each: 32 MB).
+constexpr double kMaxStoredZ = 4e6;
 
 class LowRankUpdate {
  public:
@@ -37,12 +42,18 @@ class LowRankUpdate {
   void clear();
   /// Adds E_e W E_e^T (dofs must be in the support; W is dofs.size() square).
   void add(const std::vector<int>& dofs, const Mat& W, double rel_drop = 1e-14);
+  /// Adds alpha g g^T over dofs (a mesh: rank one, no decomposition needed).
+  void add_rank_one(const std::vector<int>& dofs, const Vec& g, double alpha);
   /// Forms and factors S; returns its reciprocal condition number estimate (1 when r = 0,
   /// 0 when S is not finite).
   double factor();
 
   /// x = J^{-1} b with the last factor().
   Vec solve(const Vec& b) const;
+  /// The same into x (no allocation when Z_D is stored).
+  void solve(const Vec& b, Vec& x) const;
+  /// Z_D = J0^{-1} E_D is kept (n d <= kMaxStoredZ); otherwise a solve costs two J0 solves.
+  bool stores_z() const { return store_z_; }
 
   int rank() const { return r_; }
   int support_size() const { return static_cast<int>(support_.size()); }
@@ -57,6 +68,8 @@ class LowRankUpdate {
   Mat U_, V_;  ///< d x capacity, first r_ columns used
   int r_ = 0;
   Eigen::PartialPivLU<Mat> lu_;
+  bool store_z_ = true;
+  mutable Vec yd_, s_, us_, rhs_;  ///< solve workspaces
 };
 
 }  // namespace hygear

@@ -132,6 +132,10 @@ TEST_CASE("an overflowing mesh force stops the run even while the state is still
       run_cli({"transient", file, "-o", dir / "out", "--duration", "0.01", "--quiet"}, dir);
   INFO(r.err);
   CHECK(r.exit_code == 3);
-  CHECK_THAT(r.err, Catch::Contains("force of mesh mesh is not finite"));
+  // Caught where it first appears: the mesh force of an accepted step, or the residual of the
+  // step that would overflow; either way the message names the step and the component.
+  CHECK_THAT(r.err, Catch::Contains("force of mesh mesh is not finite") ||
+                        Catch::Contains("residual is not finite"));
+  CHECK_THAT(r.err, Catch::Contains("step") && Catch::Contains("pinion"));
   CHECK_FALSE(fs::exists(dir / "out/summary.json"));
 }

@@ -65,9 +65,9 @@ class DenseOperator : public SecondOrderOperator {
     lu_.compute(jacobian_scale * (m * M_ + c * Ct + k * Kt));
   }
 
-  Vec solve(const Vec& b) override {
+  void solve(const Vec& b, Vec& x) override {
     ++solves;
-    return lu_.solve(b);
+    x = lu_.solve(b);
   }
 
   /// != 1 makes the Newton matrix wrong (a "pathological" operator: Newton converges linearly).

@@ -1,8 +1,9 @@
 // Requirements for the GearOperator solver strategies on the GRC 750 kW gearbox
-// (cases/grc-750kw): the "low-rank" strategy (J0 of the time-invariant elements factored once per
-// (m, c, k), time-varying elements by a Woodbury update) gives the same Newton solves and the
-// same time integration as "refactor" (J factored at every prepare_jacobian), to 1e-8 relative,
-// with far fewer numeric factorizations; an unknown strategy is refused.
+// (cases/grc-750kw): "low-rank" (J0 of the time-invariant elements factored once per (m, c, k),
+// time-varying elements by a Woodbury update) and "dense" (J assembled densely and factored)
+// give the same Newton solves as "refactor" (J refactorized on the fixed pattern at every
+// prepare_jacobian) to 1e-8 relative on random states, and the same time integration to 1e-10;
+// low-rank needs far fewer numeric factorizations; an unknown strategy is refused.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -49,6 +50,7 @@ double default_dt(const GearOperator& op) {
 void check_solves_agree(const GearSystem& system, const std::string& solver) {
   GearOperator refactor(system, options("refactor", solver));
   GearOperator low_rank(system, options("low-rank", solver));
+  GearOperator dense(system, options("dense", solver));
   const int n = refactor.size();
   const double h = default_dt(refactor);
   const IntegratorParameters p = IntegratorParameters::generalized_alpha(0.9);
@@ -67,21 +69,24 @@ void check_solves_agree(const GearSystem& system, const std::string& solver) {
     const Vec u = st.q + random_vector(n, rng, state == 0 ? 0.0 : 2e-5 * state);
     const Vec v = random_vector(n, rng, 1e-3);
     for (const std::vector<double>& mck : coefficients) {
-      refactor.prepare_jacobian(t, u, v, mck[0], mck[1], mck[2]);
-      low_rank.prepare_jacobian(t, u, v, mck[0], mck[1], mck[2]);
+      for (GearOperator* op : {&refactor, &low_rank, &dense})
+        op->prepare_jacobian(t, u, v, mck[0], mck[1], mck[2]);
       for (int rhs = 0; rhs < 3; ++rhs) {
         const Vec b = random_vector(n, rng, 1.0);
-        const Vec x_ref = refactor.solve(b);
-        const Vec x_lr = low_rank.solve(b);
+        Vec x_ref, x_lr, x_dense;
+        refactor.solve(b, x_ref);
+        low_rank.solve(b, x_lr);
+        dense.solve(b, x_dense);
         INFO(solver << ": state " << state << ", t = " << t << ", (m, c, k) = (" << mck[0] << ", "
                     << mck[1] << ", " << mck[2] << "), rank " << low_rank.update_rank());
         CHECK(relative_difference(x_ref, x_lr) <= 1e-8);
+        CHECK(relative_difference(x_ref, x_dense) <= 1e-8);
       }
     }
   }
   // low-rank factors J0 once per distinct (m, c, k); refactor at every prepare_jacobian.
   CHECK(refactor.factorizations() == 4 * static_cast<int>(coefficients.size()));
-  CHECK(low_rank.factorizations() <= 4 * static_cast<int>(coefficients.size()));
+  CHECK(low_rank.factorizations() <= static_cast<int>(coefficients.size()));
   CHECK(low_rank.update_rank() > 0);
 }
 
@@ -125,17 +130,21 @@ TEST_CASE("low-rank handles Rayleigh damping and the non-symmetric carrier-frame
   check_solves_agree(system, "umfpack");
 }
 
-TEST_CASE("low-rank and refactor strategies integrate the GRC gearbox to the same state",
+TEST_CASE("every strategy integrates the GRC gearbox to the same state to 1e-10",
           "[transient][strategy]") {
   log::set_quiet(true);
   GearSystem system(io::read_case(test::source_path("cases/grc-750kw")).model);
   const Run ref = integrate(system, "refactor", "cholmod", 50);
-  const Run lr = integrate(system, "low-rank", "cholmod", 50);
-  CHECK(relative_difference(ref.u, lr.u) <= 1e-8);
-  CHECK(relative_difference(ref.v, lr.v) <= 1e-8);
-  CHECK(relative_difference(ref.a, lr.a) <= 1e-8);
-  CHECK(ref.factorizations > 50);  // one per Newton iteration
-  CHECK(lr.factorizations <= 3);   // M (initial acceleration) and the fixed-step J0
+  for (const char* strategy : {"low-rank", "dense", "auto"}) {
+    const Run other = integrate(system, strategy, "cholmod", 50);
+    INFO(strategy);
+    CHECK(relative_difference(ref.u, other.u) <= 1e-10);
+    CHECK(relative_difference(ref.v, other.v) <= 1e-10);
+    CHECK(relative_difference(ref.a, other.a) <= 1e-10);
+    if (std::string(strategy) == "low-rank")
+      CHECK(other.factorizations <= 3);  // M (initial acceleration) and the fixed-step J0
+  }
+  CHECK(ref.factorizations > 50);  // one per step at least
 }
 
 TEST_CASE("an unknown solver strategy is refused", "[transient][strategy]") {
@@ -144,4 +153,6 @@ TEST_CASE("an unknown solver strategy is refused", "[transient][strategy]") {
   CHECK_THROWS_AS(GearOperator(system, options("woodbury", "cholmod")), std::invalid_argument);
   CHECK_NOTHROW(GearOperator(system, options("refactor", "cholmod")));
   CHECK_NOTHROW(GearOperator(system, options("low-rank", "cholmod")));
+  CHECK_NOTHROW(GearOperator(system, options("dense", "cholmod")));
+  CHECK(GearOperator(system, options("auto", "cholmod")).strategy() == "dense");  // 30 DOF
 }
