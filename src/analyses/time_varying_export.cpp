@@ -379,8 +379,10 @@ nlohmann::json export_time_varying_system(const GearSystem& system, const std::s
     j["initial_static"] = {
         {"u0", write("tv_u0_static.mtx", s0.q, "static equilibrium at t = 0 (contact kept)")},
         {"held_dof", out_dof},
+        {"input_torque_Nm", in.torque},
         {"equation",
-         "K_mean(0) q = T_in,mean e_in + sum_m k_m (e_mean + e_pos(0)) g_m(0), with q[held_dof] "
+         "K_mean(0) q = input_torque_Nm e_in + sum_m k_m (e_mean + e_pos(0)) g_m(0), with "
+         "q[held_dof] "
          "= 0 (row and column of held_dof replaced by the identity)"}};
   } catch (const NumericalError& e) {
     j["initial_static"] = {{"u0", nullptr}, {"held_dof", out_dof}, {"error", e.what()}};
