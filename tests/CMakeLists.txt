@@ -29,9 +29,13 @@ function(hygear_test_dir kind dir)
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES TIMEOUT ${_timeout})
 endfunction()
 
-# Per-folder ctest timeouts [s]. unit/io reads 100 000 bodies: seconds when reading is linear,
-# minutes if a quadratic name look-up comes back (issue 8, item 8).
-set(hygear_test_timeout_unit_io 120)
+# Per-folder ctest timeouts [s]. unit/io reads 100 000 bodies: about 15 s when reading is linear
+# (55 s with the sanitizers), 90 s or more if a quadratic name look-up comes back (issue 8,
+# item 8) - a loose guard, not a benchmark (tests/benchmarks/bench_reader.sh).
+set(hygear_test_timeout_unit_io 60)
+if(HYGEAR_SANITIZE)
+  set(hygear_test_timeout_unit_io 240)
+endif()
 
 foreach(kind unit verification cli)
   file(GLOB _dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind}

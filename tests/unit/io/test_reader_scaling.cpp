@@ -1,7 +1,7 @@
 // The case reader scales linearly with the size of the case (issue 8, item 8): 100 000 bodies
 // joined by 99 999 shafts are read, every name looked up, within the ctest timeout set for this
-// folder in tests/CMakeLists.txt (linear reading takes seconds; the former quadratic name
-// look-ups took minutes). Timings are in tests/benchmarks/bench_reader.sh, not here.
+// folder in tests/CMakeLists.txt (linear reading takes about 15 s; the former quadratic name
+// look-ups took 90 s or more). Timings are in tests/benchmarks/bench_reader.sh, not here.
 #include <catch2/catch.hpp>
 
 #include <string>
