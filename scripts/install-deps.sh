@@ -17,6 +17,7 @@ packages=(
   clang-format           # style check in scripts/test.sh
   clang libclang-rt-14-dev   # libFuzzer harness of the case reader (scripts/fuzz.sh)
   python3 python3-numpy python3-matplotlib   # postprocess/ figures
+  python3-scipy          # tests/benchmarks/scipy_peer.py (HyGear against solve_ivp)
 )
 if [[ "${HYGEAR_WITH_PETSC:-0}" == "1" ]]; then
   packages+=(petsc-dev)
