@@ -174,7 +174,7 @@ TEST_CASE("a stiffness variation that turns negative is reported on the key the 
                   {"mesh stiffness becomes negative"});
 }
 
-TEST_CASE("stiffness table angles outside [0, 360) name phase_deg in the case file",
+TEST_CASE("stiffness table angles outside 0 to 360 degrees name phase_deg in the case file",
           "[cli][input][check]") {
   TempDir dir;
   const std::string text =

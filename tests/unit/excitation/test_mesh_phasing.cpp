@@ -98,7 +98,7 @@ TEST_CASE("under the assembly condition the sun and ring mesh phases of each pla
       }
 }
 
-TEST_CASE("phases lie in [0, 1) and follow the sign convention of the header",
+TEST_CASE("phases lie in 0 <= gamma < 1 and follow the sign convention of the header",
           "[excitation][phasing]") {
   // One planet a quarter sun pitch ahead (allowed by ring 100 + sun 20 = 120 ticks of 3 deg).
   const double psi = 2 * kPi / 120;  // 1 tick
