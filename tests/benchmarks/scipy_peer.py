@@ -374,6 +374,10 @@ def variant(name, sets, args, tmp):
         DEFAULT_STEPS, summ["steps"], 1e6 * wall / summ["steps"], summ.get("integrator"),
         summ.get("strategy_used", summ.get("strategy", "?"))),
         err(on_grid(res[2], res[3])), wall, res[1]))
+    # HyGear's fixed cost: the same process for one step (start, case, set-up, static, files).
+    one, _ = best_of(args.repeat, lambda: hygear_transient(
+        args.hygear, args.case, os.path.join(tmp, name + "-hy"), T / DEFAULT_STEPS,
+        DEFAULT_STEPS, sets))
     # SciPy: the loosest rtol of the ladder 1e-3, 10^-3.25, ... that reaches the target.
     for method in args.methods:
         found = None
@@ -401,7 +405,10 @@ def variant(name, sets, args, tmp):
         print("%-28s %-52s %11s %10s" % ("  HyGear's own loop time", "(log line 'transient "
                                           "done: ... in X s', printed to 0.1 s)", "",
                                           "%.1f" % rows[0][4] if rows[0][4] >= 0.05 else "< 0.05"))
-    print("ratio = wall time / HyGear process wall time (> 1: slower than HyGear)")
+    print("%-28s %-52s %11s %10.3f %8.2f" % ("  HyGear process, 1 step", "(fixed cost: start, "
+                                             "read, set-up, static, files)", "", one, one / hy))
+    print("ratio = wall time / HyGear process wall time (> 1: slower than HyGear); SciPy times "
+          "are solve_ivp + the force evaluation, without reading the export")
     return rows
 
 
