@@ -430,8 +430,12 @@ def main():
     print("HyGear against SciPy on the same equations (tests/benchmarks/scipy_peer.py)")
     print("  case %s, window [0, %g] s, contact loss off, mesh force F_%s_N"
           % (args.case, args.duration, args.mesh))
-    print("  commit %s (%d tracked files modified in the working tree), %s"
-          % (head, dirty, version.strip()))
+    print("  script's tree: commit %s (%d tracked files modified in the working tree)"
+          % (head, dirty))
+    exe = shutil.which(args.hygear) or args.hygear
+    print("  hygear binary: %s (%s, built %s); a build reflects its tree at build time"
+          % (exe, version.strip(), time.strftime("%Y-%m-%d %H:%M:%S",
+                                                time.localtime(os.path.getmtime(exe)))))
     print("  machine: %s, %d cores; load average %s (1/5/15 min, at start)" % (cpu, cores, load))
     print("  python %s, numpy %s, scipy %s" % (platform.python_version(), np.__version__,
                                                scipy.__version__))
