@@ -91,6 +91,9 @@ GearOperator::GearOperator(const GearSystem& system, GearOperatorOptions options
   if (out >= 0 && model.loads.output->slope != 0)
     C0_.coeffRef(out, out) += model.loads.output->slope;
   M_ = as.mass_on_pattern();
+  M_.makeCompressed(), C0_.makeCompressed(), K0_.makeCompressed();
+  if (M_.nonZeros() != K0_.nonZeros() || C0_.nonZeros() != K0_.nonZeros())
+    throw std::logic_error("GearOperator: M, C0 and K0 must share the assembler's pattern");
   for (std::size_t m = 0; m < nm; ++m) {
     mesh_slots_.push_back(as.slots(static_cast<int>(m)));
     separable_.push_back(options_.contact_loss && model.meshes[m].contact_loss);
@@ -140,10 +143,16 @@ GearOperator::MeshPoint GearOperator::mesh_point(std::size_t m, const Vec& u, co
 
 void GearOperator::residual(double t, const Vec& u, const Vec& v, const Vec& a, Vec& r) {
   terms_->update(t);
-  r.noalias() = M_ * a;
-  r.noalias() += C0_ * v;
-  r.noalias() += K0_ * u;
-  r -= f0_;
+  // r = M a + C0 v + K0 u - f0 in one pass over the shared pattern.
+  r = -f0_;
+  const int* outer = K0_.outerIndexPtr();
+  const int* inner = K0_.innerIndexPtr();
+  const double *mv = M_.valuePtr(), *cv = C0_.valuePtr(), *kv = K0_.valuePtr();
+  for (int j = 0; j < K0_.outerSize(); ++j) {
+    const double aj = a(j), vj = v(j), uj = u(j);
+    for (int p = outer[j]; p < outer[j + 1]; ++p)
+      r(inner[p]) += mv[p] * aj + cv[p] * vj + kv[p] * uj;
+  }
   if (input_dof_ >= 0) r(input_dof_) -= input_->value(t);
   const Model& model = system_.model();
   for (std::size_t m = 0; m < terms_->meshes().size(); ++m) {

@@ -7,6 +7,7 @@
 // so the series reproduces x to round-off at every angle; fit() checks that at extra angles and
 // reports the largest deviation, so a caller can fall back to direct evaluation.
 #include <functional>
+#include <vector>
 
 #include "core/types.hpp"
 
@@ -14,17 +15,22 @@ namespace hygear {
 
 class AngleSeries {
  public:
+  static constexpr int kMaxDegree = 8;
   AngleSeries() = default;
-  /// Fits x(phi) (every value the same size) with harmonics up to `degree`; returns the largest
+  /// Fits x(phi) (every value the same size) with harmonics up to `degree` (<= kMaxDegree);
+  /// returns the largest
   /// deviation at check angles between the samples, relative to max |x|.
   double fit(const std::function<Vec(double)>& x, int degree);
 
-  int size() const { return static_cast<int>(coefficients_.rows()); }
+  int size() const { return static_cast<int>(constant_.size()); }
   /// out = x(phi); out must have size() entries (no allocation).
   void evaluate(double phi, Eigen::Ref<Vec> out) const;
 
  private:
-  Mat coefficients_;  ///< size x (2 H + 1): a_0, a_1, b_1, a_2, b_2, ...
+  Vec constant_;           ///< a_0
+  std::vector<int> rows_;  ///< entries that vary with the angle (the others are constant)
+  /// rows_.size() x 2 H: a_1, b_1, a_2, b_2, ... of those entries (a row per entry)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> harmonics_;
   int degree_ = 0;
 };
 

@@ -44,8 +44,8 @@ void low_rank_factor(const Mat& W, double rel_drop, Mat& U, Mat& V) {
   }
 }
 
-LowRankUpdate::LowRankUpdate(int n, std::vector<int> support)
-    : n_(n), support_(std::move(support)), local_(n, -1) {
+LowRankUpdate::LowRankUpdate(int n, std::vector<int> support, double solve_cost)
+    : n_(n), solve_cost_(solve_cost), support_(std::move(support)), local_(n, -1) {
   std::sort(support_.begin(), support_.end());
   support_.erase(std::unique(support_.begin(), support_.end()), support_.end());
   for (std::size_t i = 0; i < support_.size(); ++i) {
@@ -58,7 +58,8 @@ LowRankUpdate::LowRankUpdate(int n, std::vector<int> support)
 void LowRankUpdate::set_base(const linsolve::SparseSolver& base) {
   base_ = &base;
   const int d = support_size();
-  store_z_ = static_cast<double>(n_) * d <= kMaxStoredZ;
+  const double nd = static_cast<double>(n_) * d;
+  store_z_ = nd <= kMaxStoredZ && nd <= solve_cost_;
   if (store_z_) Z_.resize(n_, d);
   G_.resize(d, d);
   Vec e = Vec::Zero(n_);

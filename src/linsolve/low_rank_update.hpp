@@ -13,8 +13,9 @@
 // Every U_e lives on the fixed DOF set D (the union of the elements' DOFs, d = |D| << n), so
 // Z = Z_D U_D with Z_D = J0^{-1} E_D computed once per factorization of J0 (d solves), and
 // S = I + V_D^T G U_D with G = E_D^T Z_D (d x d): updating W costs no sparse solve at all.
-// When Z_D (n x d, dense) would be large (n d > kMaxStoredZ), only G is kept and a solve makes
-// two solves with J0: x = J0^{-1} (b - E_D U_D S^{-1} V_D^T y_D), y = J0^{-1} b.
+// When applying Z_D (n x d, dense) would cost more than a solve with J0 (n d > solve_cost), or
+// Z_D would be large (n d > kMaxStoredZ), only G is kept and a solve makes two solves with J0:
+// x = J0^{-1} (b - E_D U_D S^{-1} V_D^T y_D), y = J0^{-1} b.
 #include <vector>
 
 #include "core/types.hpp"
@@ -31,8 +32,9 @@ constexpr double kMaxStoredZ = 4e6;
 
 class LowRankUpdate {
  public:
-  /// n: size of J0; support: the global DOFs the updates may touch (D).
-  LowRankUpdate(int n, std::vector<int> support);
+  /// n: size of J0; support: the global DOFs the updates may touch (D); solve_cost: the flops of
+  /// one solve with J0 (e.g. 2 nnz(J0)); infinite (default) always keeps Z_D when it fits.
+  LowRankUpdate(int n, std::vector<int> support, double solve_cost = 1e300);
 
   /// J0 has been (re)factorized by base: recomputes Z_D = J0^{-1} E_D and G. base must outlive
   /// this object (or the next set_base).
@@ -52,7 +54,7 @@ class LowRankUpdate {
   Vec solve(const Vec& b) const;
   /// The same into x (no allocation when Z_D is stored).
   void solve(const Vec& b, Vec& x) const;
-  /// Z_D = J0^{-1} E_D is kept (n d <= kMaxStoredZ); otherwise a solve costs two J0 solves.
+  /// Z_D = J0^{-1} E_D is kept; otherwise a solve costs two J0 solves.
   bool stores_z() const { return store_z_; }
 
   int rank() const { return r_; }
@@ -60,6 +62,7 @@ class LowRankUpdate {
 
  private:
   int n_;
+  double solve_cost_;
   std::vector<int> support_;
   std::vector<int> local_;  ///< global DOF -> position in support_, or -1
   const linsolve::SparseSolver* base_ = nullptr;

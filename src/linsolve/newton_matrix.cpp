@@ -70,7 +70,6 @@ NewtonMatrix::NewtonMatrix(const SpMat& M, const SpMat& C0, const SpMat& K0,
     strategy_ = n_ <= kDenseMaxDofs ? Strategy::Dense : Strategy::LowRank;
   if (strategy_ == Strategy::Dense) {
     J_dense_.resize(n_, n_);
-    llt_ = Eigen::LLT<Mat>(n_);
     lu_ = Eigen::PartialPivLU<Mat>(n_);
     use_lu_ = !symmetric_;
   }
@@ -112,7 +111,9 @@ NewtonMatrix::Base& NewtonMatrix::base_for(double m, double c, double k) {
       throw NumericalError(std::string("time-invariant part J0 of the Newton matrix: ") + e.what());
     }
     ++factorizations_;
-    b->update = std::make_unique<LowRankUpdate>(n_, support_);
+    // A solve with J0 sweeps its factor forward and backward: about 4 nnz(J0) with fill-in
+    // (measured on the gearbox with a 3036-DOF line: applying Z then beats a second solve).
+    b->update = std::make_unique<LowRankUpdate>(n_, support_, 4.0 * b->J0.nonZeros());
     b->update->set_base(*b->solver);
   }
   if (bases_.size() >= kCachedBases) bases_.pop_back();
@@ -178,8 +179,7 @@ void NewtonMatrix::factor() {
   switch (strategy_) {
     case Strategy::Dense:
       if (!use_lu_) {
-        llt_.compute(J_dense_);
-        if (llt_.info() == Eigen::Success) break;
+        if (cholesky_.factor(J_dense_)) break;
         use_lu_ = true;  // not positive definite (e.g. centripetal softening): LU from now on
       }
       lu_.compute(J_dense_);
@@ -209,7 +209,7 @@ void NewtonMatrix::solve(const Vec& b, Vec& x) const {
       if (use_lu_)
         x.noalias() = lu_.solve(b);
       else
-        x.noalias() = llt_.solve(b);
+        cholesky_.solve(b, x);
       break;
     case Strategy::Refactor:
       x = solver_->solve(b);

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "core/types.hpp"
+#include "linsolve/dense_cholesky.hpp"
 #include "linsolve/low_rank_update.hpp"
 #include "linsolve/sparse_solver.hpp"
 
@@ -83,7 +83,7 @@ class NewtonMatrix {
   int factorizations_ = 0;
   // dense
   Mat J_dense_;
-  Eigen::LLT<Mat> llt_;
+  DenseCholesky cholesky_;
   Eigen::PartialPivLU<Mat> lu_;
   bool use_lu_ = false;
   // refactor

@@ -1,15 +1,19 @@
-// Transient benchmark: GearOperator solver strategies ("refactor", "low-rank") x sparse solver
-// backends, measured side by side in one run on
-//  (a) cases/wtg-1.5mw (36 DOF), ~2000 steps at the driver's default step (32 per mesh period);
+// Transient benchmark: the Newton-matrix strategies of GearOperator (auto, dense, refactor,
+// low-rank; linsolve/newton_matrix.hpp) x sparse backends, side by side in one run, on
+//  (a) cases/wtg-1.5mw (36 DOF), 2000 steps at the driver's default step (32 per mesh period);
 //  (b) the same gearbox with a long flexible output line: a chain of N discs joined by beam
-//      shafts hanging off H4 (4 DOF per body in the helical set), a couple of hundred steps.
+//      shafts hanging off H4 (4 DOF per disc in the helical set), 200 steps (N = 750: 3036 DOF);
+//  (c) with --large, the same with 25 000 discs (about 1e5 DOF), 20 steps.
 // Each run: static equilibrium (not timed), then GeneralizedAlpha (Newmark average
 // acceleration, the driver's default) with contact loss, timed from initialize() to the last
-// step. Prints wall time, steps/s, numeric factorizations and the ratio of the wall time to the
-// refactor/cholmod row of the same model; "du" is ||u - u_ref|| / ||u_ref|| at the end against
-// that row (a correctness check, not a timing).
+// step. Prints the set-up time (initialize() and the first step, which factors J0), the time
+// of the other steps and microseconds per step, numeric factorizations, Newton iterations, the
+// ratio of the step time to the first row of the model and du = ||u - u_ref|| / ||u_ref|| at the
+// end against that row (a correctness check). For the sparse models it also times one solve with
+// the fixed factor of J0 (forward + backward, the backend's) and prints the step / solve ratio, and
+// the peak resident memory of each model (VmHWM, reset between models).
 //
-// Usage: hygear_bench [--quick] [--repeat R] [--discs N]
+// Usage: hygear_bench [--quick] [--repeat R] [--discs N] [--large]
 //   --quick     10x fewer steps;  --repeat R: best of R runs per row (default 1).
 #include <unistd.h>
 
@@ -29,6 +33,7 @@
 #include "core/log.hpp"
 #include "integrators/generalized_alpha.hpp"
 #include "io/case_reader.hpp"
+#include "linsolve/newton_matrix.hpp"
 #include "linsolve/sparse_solver.hpp"
 
 using namespace hygear;
@@ -64,17 +69,52 @@ std::string chain_case(int n) {
   return yaml;
 }
 
-std::string write_temp(const std::string& yaml) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("hygear-bench-" + std::to_string(::getpid()));
+std::string write_temp(const std::string& yaml, int tag) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("hygear-bench-" + std::to_string(::getpid()) + "-" + std::to_string(tag));
   std::filesystem::create_directories(dir);
   const auto file = dir / "case.yaml";
   std::ofstream(file) << yaml;
   return file.string();
 }
 
+// Peak resident memory since the last reset [MB] (Linux /proc/self/status VmHWM).
+double peak_memory_mb() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
+  return 0.0;
+}
+void reset_peak_memory() {
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
+
+// One forward/backward solve with the factor of J0 = m M + c C0 + k K0 at the default step
+// [s], best of 20: the floor a step of a sparse model cannot go below.
+double solve_seconds(const GearSystem& system, const std::string& solver, double h) {
+  const Assembler& as = system.assembler();
+  SpMat K, C;
+  as.assemble(as.elements(Configuration::initial(system.model())), K, &C);
+  const SpMat J = as.mass_on_pattern() * (4 / (h * h)) + C * (2 / h) + K;
+  auto s = linsolve::make_solver(solver);
+  s->analyze_pattern(J);
+  s->factorize(J);
+  const Vec b = Vec::Ones(J.rows());
+  double best = 1e300;
+  for (int k = 0; k < 20; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Vec x = s->solve(b);
+    best = std::min(best,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (!x.allFinite()) throw std::runtime_error("solve is not finite");
+  }
+  return best;
+}
+
 struct Result {
-  double seconds = 0;
+  double setup = 0;    ///< initialize() and the first step [s]
+  double seconds = 0;  ///< the other steps [s]
   int factorizations = 0;
   int newton = 0;
   Vec u;
@@ -95,12 +135,17 @@ Result run(const GearSystem& system, const std::string& strategy, const std::str
   const double h = 2 * kPi / fastest / defaults.steps_per_mesh_period;
   GeneralizedAlpha integ(IntegratorParameters::from_name(defaults.integrator, defaults.rho_inf));
   const int before = op.factorizations();
-  const auto t0 = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  // Set-up: the initial acceleration and the first step (which factors J0 for this step size).
   integ.initialize(op, 0.0, st.q, Vec::Zero(op.size()));
   Result r;
-  double t = 0;
-  for (long s = 0; s < steps; ++s, t += h) r.newton += integ.step(op, t, h).newton_iterations;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.newton += integ.step(op, 0.0, h).newton_iterations;
+  const auto t1 = Clock::now();
+  double t = h;
+  for (long s = 1; s < steps; ++s, t += h) r.newton += integ.step(op, t, h).newton_iterations;
+  r.setup = std::chrono::duration<double>(t1 - t0).count();
+  r.seconds = std::chrono::duration<double>(Clock::now() - t1).count();
   r.factorizations = op.factorizations() - before;
   r.u = integ.u();
   return r;
@@ -109,7 +154,7 @@ Result run(const GearSystem& system, const std::string& strategy, const std::str
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false;
+  bool quick = false, large = false;
   int repeat = 1, discs = 750;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -119,8 +164,10 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--discs" && i + 1 < argc)
       discs = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--large")
+      large = true;
     else {
-      std::cerr << "usage: hygear_bench [--quick] [--repeat R] [--discs N]\n";
+      std::cerr << "usage: hygear_bench [--quick] [--repeat R] [--discs N] [--large]\n";
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
@@ -129,35 +176,63 @@ int main(int argc, char** argv) {
     std::string name, path;
     long steps;
   };
-  const std::string chain_name = "wtg+line" + std::to_string(discs);
   std::vector<ModelSpec> models = {
-      {"wtg-1.5mw", std::string(HYGEAR_SOURCE_DIR) + "/cases/wtg-1.5mw", 2000},
-      {chain_name, write_temp(chain_case(discs)), 200}};
-  const std::vector<std::string> strategies = {"refactor", "low-rank"};
-  std::printf("%-14s %5s %-9s %-8s %6s %9s %9s %6s %7s %7s %8s\n", "model", "DOFs", "strategy",
-              "solver", "steps", "wall [s]", "steps/s", "facts", "newton", "ratio", "du");
+      {"wtg-1.5mw", std::string(HYGEAR_SOURCE_DIR) + "/cases/wtg-1.5mw", 2000}};
+  std::vector<std::string> temp_cases;
+  auto add_chain = [&](int n, long steps) {
+    temp_cases.push_back(write_temp(chain_case(n), n));
+    models.push_back({"wtg+line" + std::to_string(n), temp_cases.back(), steps});
+  };
+  add_chain(discs, 200);
+  if (large) add_chain(25000, 20);
+  std::printf("%-15s %6s %-9s %-8s %6s %9s %9s %9s %6s %7s %7s %8s\n", "model", "DOFs", "strategy",
+              "solver", "steps", "setup [s]", "steps [s]", "us/step", "facts", "newton", "ratio",
+              "du");
   for (const ModelSpec& spec : models) {
+    reset_peak_memory();
     GearSystem system(io::read_case(spec.path).model);
-    const long steps = quick ? spec.steps / 10 : spec.steps;
-    double ref_seconds = 0;
+    const int n = system.dofs().size();
+    const long steps = quick ? std::max(2L, spec.steps / 10) : spec.steps;
+    double ref_seconds = 0, best_step = 1e300;
     Vec ref_u;
-    for (const std::string& strategy : strategies)
+    for (const std::string& strategy : linsolve::strategy_names())
       for (const std::string& solver : linsolve::solver_names()) {
+        const linsolve::Strategy st = linsolve::parse_strategy(strategy);
+        const bool dense = st == linsolve::Strategy::Dense ||
+                           (st == linsolve::Strategy::Auto && n <= linsolve::kDenseMaxDofs);
+        if (dense && (n > 4000 || solver != "cholmod")) continue;  // no backend involved
+        if (n > 10000 && (solver == "umfpack" || solver == "eigen")) continue;  // slow, no news
         Result best;
         for (int k = 0; k < repeat; ++k) {
           Result r = run(system, strategy, solver, steps);
           if (k == 0 || r.seconds < best.seconds) best = std::move(r);
         }
-        if (strategy == "refactor" && solver == "cholmod")
-          ref_seconds = best.seconds, ref_u = best.u;
-        const double du = ref_u.size() ? (best.u - ref_u).norm() / ref_u.norm() : 0.0;
-        std::printf("%-14s %5d %-9s %-8s %6ld %9.3f %9.1f %6d %7d %7.2f %8.1e\n", spec.name.c_str(),
-                    system.dofs().size(), strategy.c_str(), solver.c_str(), steps, best.seconds,
-                    steps / best.seconds, best.factorizations, best.newton,
+        if (ref_u.size() == 0) ref_seconds = best.seconds, ref_u = best.u;
+        const double per_step = best.seconds / (steps - 1);
+        best_step = std::min(best_step, per_step);
+        const double du = (best.u - ref_u).norm() / ref_u.norm();
+        std::printf("%-15s %6d %-9s %-8s %6ld %9.3f %9.3f %9.1f %6d %7d %7.2f %8.1e\n",
+                    spec.name.c_str(), n, strategy.c_str(), dense ? "-" : solver.c_str(), steps,
+                    best.setup, best.seconds, 1e6 * per_step, best.factorizations, best.newton,
                     best.seconds / ref_seconds, du);
         std::fflush(stdout);
       }
+    if (n > linsolve::kDenseMaxDofs) {
+      GearOperator op(system, {});
+      double fastest = 0;
+      for (const MeshExcitation& x : op.excitations()) fastest = std::max(fastest, x.frequency);
+      const double h = 2 * kPi / fastest / TransientSettings{}.steps_per_mesh_period;
+      for (const char* solver : {"cholmod", "klu"}) {
+        const double s = solve_seconds(system, solver, h);
+        std::printf(
+            "%-15s %6d one solve with the factor of J0 (%s): %.1f us; fastest step / "
+            "solve = %.2f\n",
+            spec.name.c_str(), n, solver, 1e6 * s, best_step / s);
+      }
+    }
+    std::printf("%-15s %6d peak resident memory %.0f MB\n", spec.name.c_str(), n, peak_memory_mb());
   }
-  std::filesystem::remove_all(std::filesystem::path(models[1].path).parent_path());
+  for (const std::string& c : temp_cases)
+    std::filesystem::remove_all(std::filesystem::path(c).parent_path());
   return 0;
 }
