@@ -47,10 +47,11 @@ void Progress::finish(long step, double time) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (end_time_ > 0)
-    std::fprintf(stderr, "%s%s done: %ld steps to t = %.6g s in %.1f s%s\n", tty_ ? "\r" : "",
-                 label_.c_str(), step, time, elapsed, tty_ ? "          " : "");
+    std::fprintf(stderr, "%s%s done: %ld steps to t = %.6g s in %.3g s (%.3g us per step)%s\n",
+                 tty_ ? "\r" : "", label_.c_str(), step, time, elapsed,
+                 step > 0 ? 1e6 * elapsed / step : 0.0, tty_ ? "          " : "");
   else
-    std::fprintf(stderr, "%s%s done: %ld %s in %.1f s%s\n", tty_ ? "\r" : "", label_.c_str(), step,
+    std::fprintf(stderr, "%s%s done: %ld %s in %.3g s%s\n", tty_ ? "\r" : "", label_.c_str(), step,
                  unit_.c_str(), elapsed, tty_ ? "          " : "");
 }
 

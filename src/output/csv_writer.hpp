@@ -29,13 +29,17 @@ class CsvWriter {
   AtomicFile file_;
   std::ostream& out_;
   std::size_t columns_;
+  std::string line_;  ///< the row being formatted
   bool closed_ = false;
 };
 
 /// A text cell as CSV (RFC 4180 quoting when needed).
 std::string quote_cell(const std::string& text);
 
-/// Shortest round-trip decimal form of a number ("nan" for NaN).
+/// A number as printf("%.10g") writes it ("nan" for NaN, "inf", "-inf"); the tenth digit may
+/// differ by one in rare near-ties (see csv_writer.cpp).
 std::string format_number(double v);
+/// The same into buf; returns the number of characters (no terminating zero).
+std::size_t format_number(double v, char (&buf)[32]);
 
 }  // namespace hygear::output

@@ -401,10 +401,10 @@ def variant(name, sets, args, tmp):
                                             "ratio"))
     for r in rows:
         print("%-28s %-52s %11.3e %10.3f %8.2f" % (r[0], r[1], r[2], r[3], r[3] / hy))
-    if rows[0][4] is not None:  # the log prints the loop time to 0.1 s
-        print("%-28s %-52s %11s %10s" % ("  HyGear's own loop time", "(log line 'transient "
-                                          "done: ... in X s', printed to 0.1 s)", "",
-                                          "%.1f" % rows[0][4] if rows[0][4] >= 0.05 else "< 0.05"))
+    if rows[0][4] is not None:  # the log prints the loop time to 3 digits
+        print("%-28s %-52s %11s %10.4f %8.2f" % ("  HyGear's own loop time", "(log line 'transient "
+                                               "done: ... in X s')", "", rows[0][4],
+                                               rows[0][4] / hy))
     print("%-28s %-52s %11s %10.3f %8.2f" % ("  HyGear process, 1 step", "(fixed cost: start, "
                                              "read, set-up, static, files)", "", one, one / hy))
     print("ratio = wall time / HyGear process wall time (> 1: slower than HyGear); SciPy times "
@@ -417,7 +417,7 @@ def main():
     ap.add_argument("--hygear", default="build/bin/hygear")
     ap.add_argument("--case", default="cases/wtg-1.5mw")
     ap.add_argument("--mesh", default="h3-h4", help="mesh whose force measures the accuracy")
-    ap.add_argument("--duration", type=float, default=0.2, help="window [s] from t = 0")
+    ap.add_argument("--duration", type=float, default=1.0, help="window [s] from t = 0")
     ap.add_argument("--repeat", type=int, default=3, help="timings: best of this many runs")
     ap.add_argument("--methods", default="RK45,Radau,LSODA")
     ap.add_argument("--variants", default="varying,constant")
