@@ -36,19 +36,28 @@ HYGEAR_MULTIVERSION bool cholesky_in_place(double* a, int n) {
   return true;
 }
 
-HYGEAR_MULTIVERSION void cholesky_solve(const double* l, int n, double* x) {
+HYGEAR_MULTIVERSION void cholesky_solve(const double* l, const double* inv_diag, int n, double* x) {
   // L y = b (forward, column-oriented), then L^T x = y (backward, row of L^T = column of L).
   for (int j = 0; j < n; ++j) {
-    const double* cj = l + static_cast<std::ptrdiff_t>(j) * n;
-    x[j] /= cj[j];
-    const double xj = x[j];
-    for (int i = j + 1; i < n; ++i) x[i] -= cj[i] * xj;
+    const double* __restrict__ cj = l + static_cast<std::ptrdiff_t>(j) * n;
+    const double xj = x[j] * inv_diag[j];
+    x[j] = xj;
+    double* __restrict__ rest = x;
+    for (int i = j + 1; i < n; ++i) rest[i] -= cj[i] * xj;
   }
   for (int j = n - 1; j >= 0; --j) {
     const double* cj = l + static_cast<std::ptrdiff_t>(j) * n;
-    double s = x[j];
-    for (int i = j + 1; i < n; ++i) s -= cj[i] * x[i];
-    x[j] = s / cj[j];
+    // Four partial sums: the dot product is not one chain of dependent additions.
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    int i = j + 1;
+    for (; i + 3 < n; i += 4) {
+      s0 += cj[i] * x[i];
+      s1 += cj[i + 1] * x[i + 1];
+      s2 += cj[i + 2] * x[i + 2];
+      s3 += cj[i + 3] * x[i + 3];
+    }
+    for (; i < n; ++i) s0 += cj[i] * x[i];
+    x[j] = (x[j] - ((s0 + s1) + (s2 + s3))) * inv_diag[j];
   }
 }
 
@@ -57,12 +66,14 @@ HYGEAR_MULTIVERSION void cholesky_solve(const double* l, int n, double* x) {
 bool DenseCholesky::factor(const Mat& A) {
   n_ = static_cast<int>(A.rows());
   L_ = A;  // same size every step: no allocation
-  return cholesky_in_place(L_.data(), n_);
+  if (!cholesky_in_place(L_.data(), n_)) return false;
+  inv_diag_ = L_.diagonal().cwiseInverse();
+  return true;
 }
 
 void DenseCholesky::solve(const Vec& b, Vec& x) const {
   if (&x != &b) x = b;
-  cholesky_solve(L_.data(), n_, x.data());
+  cholesky_solve(L_.data(), inv_diag_.data(), n_, x.data());
 }
 
 }  // namespace hygear::linsolve

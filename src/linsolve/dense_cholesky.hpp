@@ -15,7 +15,8 @@ class DenseCholesky {
   void solve(const Vec& b, Vec& x) const;
 
  private:
-  Mat L_;  ///< lower triangle holds L
+  Mat L_;         ///< lower triangle holds L
+  Vec inv_diag_;  ///< 1 / L(j, j)
   int n_ = 0;
 };
 
