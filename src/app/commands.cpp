@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
 #include "core/log.hpp"
+#include "core/text.hpp"
 #include "io/case_reader.hpp"
 #include "output/json_file.hpp"
 #include "output/output_folder.hpp"
@@ -84,7 +85,7 @@ void print_dynamic(const nlohmann::json& d) {
   }
   std::printf("  dynamic load factors:");
   for (const auto& [name, k] : d["dynamic_load_factor"].items())
-    std::printf(" %s %.4f", name.c_str(), v(k));
+    std::printf(" %s %.4f", printable(name).c_str(), v(k));
   std::printf("\n");
 }
 

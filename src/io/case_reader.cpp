@@ -116,6 +116,12 @@ Case read_case_text(const std::string& text, const std::string& file,
   CaseBuilder b;
   b.model.source_file = c.file;
   b.model.name = root.required_text("name");
+  // The name is the default output folder results/<name>: it must stay inside results/.
+  if (b.model.name.find('/') != std::string::npos || b.model.name == "." || b.model.name == "..")
+    root.fail("name",
+              "the case name is the output folder results/<name>: it must not contain "
+              "'/' or be '.' or '..', got '" +
+                  b.model.name + "'");
   b.model.description = root.text("description", "");
   read_model_options(root, b);
   read_bodies(root, b);

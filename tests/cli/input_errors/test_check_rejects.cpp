@@ -287,3 +287,14 @@ TEST_CASE("modal.count above what the method allows is reported when the case is
       error_prefix(dir / "case.yaml", line_of(text, "modal: {count: 30"), "analyses.modal.count"),
       {"asks for 30 modes", "21 DOFs", "at most 20"});
 }
+
+TEST_CASE("a case name that would leave results/ is an input error naming the key",
+          "[cli][input][check]") {
+  for (const char* bad : {"../escape", "a/b", "..", "."}) {
+    TempDir dir;
+    const std::string text =
+        replace_once(kBaseline, "name: rejects\n", std::string("name: '") + bad + "'\n");
+    write_case(dir, text);
+    expect_rejected(dir, error_prefix(dir / "case.yaml", 1, "name"), {"output folder"});
+  }
+}
