@@ -89,6 +89,25 @@ void print_dynamic(const nlohmann::json& d) {
   std::printf("\n");
 }
 
+// The case's transient settings with the command-line options applied; each value set on the
+// command line is named by its option in later errors (e.g. a time grid with too many steps).
+TransientSettings with_command_line(TransientSettings ts, const TransientOptions& to) {
+  auto cli = [](const char* option) { return SettingOrigin{"command line", 0, option}; };
+  if (to.duration > 0) ts.duration = to.duration, ts.duration_origin = cli("--duration");
+  if (to.revolutions > 0) {
+    ts.revolutions = to.revolutions, ts.duration = 0;
+    ts.revolutions_origin = cli("--revolutions");
+  }
+  if (to.dt > 0) ts.dt = to.dt, ts.dt_origin = cli("--dt");
+  if (to.steps_per_mesh_period > 0) {
+    ts.steps_per_mesh_period = to.steps_per_mesh_period, ts.dt = 0;
+    ts.steps_origin = cli("--steps-per-mesh-period");
+  }
+  if (!to.solver.empty()) ts.solver = to.solver;
+  if (!to.strategy.empty()) ts.strategy = to.strategy;
+  return ts;
+}
+
 int execute(Command command, const CommonOptions& opt) {
   log::set_quiet(opt.quiet);
   if (command != Command::Check) install_interrupt_handler();  // SIGINT, SIGTERM, SIGHUP
@@ -140,27 +159,7 @@ int execute(Command command, const CommonOptions& opt) {
     print_modal(summary["modal"]);
   }
   if (want_transient && !interrupted()) {
-    TransientSettings ts = c.analyses.transient;
-    const TransientOptions& to = opt.transient;
-    auto cli = [](const char* option) { return SettingOrigin{"command line", 0, option}; };
-    if (to.duration > 0) {
-      ts.duration = to.duration;
-      ts.duration_origin = cli("--duration");
-    }
-    if (to.revolutions > 0) {
-      ts.revolutions = to.revolutions, ts.duration = 0;
-      ts.revolutions_origin = cli("--revolutions");
-    }
-    if (to.dt > 0) {
-      ts.dt = to.dt;
-      ts.dt_origin = cli("--dt");
-    }
-    if (to.steps_per_mesh_period > 0) {
-      ts.steps_per_mesh_period = to.steps_per_mesh_period, ts.dt = 0;
-      ts.steps_origin = cli("--steps-per-mesh-period");
-    }
-    if (!to.solver.empty()) ts.solver = to.solver;
-    if (!to.strategy.empty()) ts.strategy = to.strategy;
+    const TransientSettings ts = with_command_line(c.analyses.transient, opt.transient);
     log::info("transient analysis ...");
     summary["dynamic"] = run_transient_analysis(system, ts, dir);
     print_dynamic(summary["dynamic"]);

@@ -251,13 +251,15 @@ TEST_CASE("a profile shift that makes the teeth pointed is reported on profile_s
 
 TEST_CASE("a stage's pointed sun teeth name profile_shift.sun", "[cli][input][check]") {
   TempDir dir;
-  // With a given centre distance the shifts only move the tips; x_s = 1.1 points the sun teeth.
+  // With a given centre distance the shifts only move the tips; x_s = 1.3 points the sun teeth
+  // (z = 20: s_a = d_a (pi / 2z + 2 x tan(alpha) / z + inv(alpha) - inv(alpha_a)) = -0.24 mm;
+  // x_s = 1.1 still leaves +0.4 mm).
   const std::string text = replace_once(kBaseline, "    face_width: 0.05\n",
                                         "    face_width: 0.05\n    center_distance: 0.102\n"
-                                        "    profile_shift: {sun: 1.1}\n");
+                                        "    profile_shift: {sun: 1.3}\n");
   write_case(dir, text);
   expect_rejected(dir,
-                  error_prefix(dir / "case.yaml", line_of(text, "profile_shift: {sun: 1.1}"),
+                  error_prefix(dir / "case.yaml", line_of(text, "profile_shift: {sun: 1.3}"),
                                "planetary_stages.ps.profile_shift.sun"),
                   {"sun-planet pair", "gear 1 has pointed teeth"});
 }

@@ -18,39 +18,14 @@
 #include "analyses/gear_operator.hpp"
 #include "io/case_reader.hpp"
 #include "support/case_text.hpp"
+#include "support/matrix_market_reader.hpp"
 
 using namespace hygear;
+using hygear::test::read_mtx;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// Minimal Matrix Market reader (coordinate or array, real general), independent of the writer.
-Mat read_mtx(const fs::path& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::string header, line;
-  std::getline(in, header);
-  while (std::getline(in, line) && line.rfind("%", 0) == 0) {
-  }
-  std::istringstream dims(line);
-  int rows = 0, cols = 0, nnz = 0;
-  dims >> rows >> cols;
-  Mat A = Mat::Zero(rows, cols);
-  if (header.find("coordinate") != std::string::npos) {
-    dims >> nnz;
-    for (int k = 0; k < nnz; ++k) {
-      int i, j;
-      double v;
-      in >> i >> j >> v;
-      A(i - 1, j - 1) += v;
-    }
-  } else {
-    for (int j = 0; j < cols; ++j)
-      for (int i = 0; i < rows; ++i) in >> A(i, j);
-  }
-  return A;
-}
 
 // The exported system, read back from the folder only.
 struct Exported {
