@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -130,6 +131,17 @@ inline std::string error_prefix(const std::string& file, int line, const std::st
   if (line > 0) p += ":" + std::to_string(line);
   if (!key.empty()) p += ": key '" + key + "'";
   return p + ": ";
+}
+
+/// Exit code 2, exactly one line on stderr that starts with prefix and contains every word.
+inline void expect_input_error(const CliResult& r, const std::string& prefix,
+                               const std::vector<std::string>& words) {
+  INFO("command: " << r.command);
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(line_count(r.err) == 1);
+  CHECK_THAT(r.err, Catch::StartsWith(prefix));
+  for (const std::string& w : words) CHECK_THAT(r.err, Catch::Contains(w));
 }
 
 }  // namespace hygear_cli_test

@@ -82,17 +82,6 @@ CliResult check_case(const TempDir& dir, const std::string& text,
   return run_cli(args, dir);
 }
 
-/// Exit code 2, exactly one line on stderr that starts with prefix and contains every word.
-void expect_input_error(const CliResult& r, const std::string& prefix,
-                        const std::vector<std::string>& words) {
-  INFO("command: " << r.command);
-  INFO("stderr: " << r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(line_count(r.err) == 1);
-  CHECK_THAT(r.err, StartsWith(prefix));
-  for (const std::string& w : words) CHECK_THAT(r.err, Contains(w));
-}
-
 }  // namespace
 
 // ---- positive controls: the checks below cannot pass vacuously ----

@@ -74,13 +74,7 @@ std::string write_case(const TempDir& dir, const std::string& text,
 /// `run` fails the same way and writes no summary.json.
 void expect_rejected(const TempDir& dir, const std::string& prefix,
                      const std::vector<std::string>& words) {
-  const CliResult check = run_cli({"check", dir / "case.yaml", "--quiet"}, dir);
-  INFO("command: " << check.command);
-  INFO("stderr: " << check.err);
-  CHECK(check.exit_code == 2);
-  CHECK(line_count(check.err) == 1);
-  CHECK_THAT(check.err, StartsWith(prefix));
-  for (const std::string& w : words) CHECK_THAT(check.err, Contains(w));
+  expect_input_error(run_cli({"check", dir / "case.yaml", "--quiet"}, dir), prefix, words);
 
   const CliResult run = run_cli({"run", dir / "case.yaml", "--quiet", "-o", dir / "out"}, dir);
   CHECK(run.exit_code == 2);

@@ -51,12 +51,7 @@ CliResult run_case(const TempDir& dir, const std::string& case_path) {
 /// Exit code 2, one line on stderr starting with prefix and holding every word, no summary.
 void expect_input_error(const CliResult& r, const TempDir& dir, const std::string& prefix,
                         const std::vector<std::string>& words) {
-  INFO("command: " << r.command);
-  INFO("stderr: " << r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(line_count(r.err) == 1);
-  CHECK_THAT(r.err, StartsWith(prefix));
-  for (const std::string& w : words) CHECK_THAT(r.err, Contains(w));
+  hygear_cli_test::expect_input_error(r, prefix, words);
   CHECK_FALSE(fs::exists(dir / "out/summary.json"));
   CHECK_FALSE(fs::exists(dir / "out/summary.json.part"));
 }
