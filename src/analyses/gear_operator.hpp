@@ -99,6 +99,7 @@ class GearOperator : public SecondOrderOperator {
   int input_dof_ = -1;
   double beta_ = 0;  ///< Rayleigh beta
   SpMat M_, C0_, K0_;
+  Vec mass_diagonal_;  ///< M's diagonal when M is diagonal (empty otherwise)
   Vec f0_;  ///< constant loads: -C v_kin omega_in (drag of the nominal motion), generator torque
   std::vector<bool> separable_;               ///< per mesh: may lose contact
   std::vector<std::vector<int>> mesh_slots_;  ///< per mesh: pattern slots of its block

@@ -192,7 +192,13 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
   w.v_pred = v_ + (h * (1 - gamma)) * a_;
 
   // The trial state for a_{n+1} = a1: u_{n+1}, v_{n+1} and the alpha-weighted evaluation point.
+  // (With alpha_f = 0, e.g. Newmark, the evaluation point is the new state itself: one pass.)
   auto trial = [&](const Vec& a1) {
+    if (af == 0) {
+      w.u_af = w.u_pred + (beta * h * h) * a1;
+      w.v_af = w.v_pred + (gamma * h) * a1;
+      return;
+    }
     w.u1 = w.u_pred + (beta * h * h) * a1;
     w.v1 = w.v_pred + (gamma * h) * a1;
     w.u_af = (1 - af) * w.u1 + af * u_;
@@ -200,6 +206,7 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
   };
   auto evaluate = [&](const Vec& a1, Vec& r) {
     trial(a1);
+    if (am == 0) return op.residual(t_af, w.u_af, w.v_af, a1, r);
     w.a_am = (1 - am) * a1 + am * a_;
     op.residual(t_af, w.u_af, w.v_af, w.a_am, r);
   };
