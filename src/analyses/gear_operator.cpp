@@ -94,12 +94,8 @@ GearOperator::GearOperator(const GearSystem& system, GearOperatorOptions options
   M_.makeCompressed(), C0_.makeCompressed(), K0_.makeCompressed();
   if (M_.nonZeros() != K0_.nonZeros() || C0_.nonZeros() != K0_.nonZeros())
     throw std::logic_error("GearOperator: M, C0 and K0 must share the assembler's pattern");
-  {
-    const SpMat off_diagonal = M_.triangularView<Eigen::StrictlyUpper>();
-    if (off_diagonal.cwiseAbs().sum() == 0 &&
-        SpMat(M_.triangularView<Eigen::StrictlyLower>()).cwiseAbs().sum() == 0)
-      mass_diagonal_ = M_.diagonal();
-  }
+  constant_ = FusedProduct(M_, C0_, K0_);
+  minus_f0_ = -f0_;
   for (std::size_t m = 0; m < nm; ++m) {
     mesh_slots_.push_back(as.slots(static_cast<int>(m)));
     separable_.push_back(options_.contact_loss && model.meshes[m].contact_loss);
@@ -149,26 +145,7 @@ GearOperator::MeshPoint GearOperator::mesh_point(std::size_t m, const Vec& u, co
 
 void GearOperator::residual(double t, const Vec& u, const Vec& v, const Vec& a, Vec& r) {
   terms_->update(t);
-  // r = M a + C0 v + K0 u - f0 in one pass over the shared pattern (memory-bound for large
-  // models: a diagonal M is applied on its own, so the pass reads two value arrays, not three).
-  r = -f0_;
-  const int* outer = K0_.outerIndexPtr();
-  const int* inner = K0_.innerIndexPtr();
-  const double *cv = C0_.valuePtr(), *kv = K0_.valuePtr();
-  if (mass_diagonal_.size() > 0) {
-    for (int j = 0; j < K0_.outerSize(); ++j) {
-      const double vj = v(j), uj = u(j);
-      for (int p = outer[j]; p < outer[j + 1]; ++p) r(inner[p]) += cv[p] * vj + kv[p] * uj;
-    }
-    r.array() += mass_diagonal_.array() * a.array();
-  } else {
-    const double* mv = M_.valuePtr();
-    for (int j = 0; j < K0_.outerSize(); ++j) {
-      const double aj = a(j), vj = v(j), uj = u(j);
-      for (int p = outer[j]; p < outer[j + 1]; ++p)
-        r(inner[p]) += mv[p] * aj + cv[p] * vj + kv[p] * uj;
-    }
-  }
+  constant_.apply(minus_f0_, u, v, a, r);  // M a + C0 v + K0 u - f0, one pass
   if (input_dof_ >= 0) r(input_dof_) -= input_->value(t);
   const Model& model = system_.model();
   for (std::size_t m = 0; m < terms_->meshes().size(); ++m) {

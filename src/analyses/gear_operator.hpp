@@ -21,6 +21,7 @@
 #include "analyses/gear_system.hpp"
 #include "analyses/mesh_excitation.hpp"
 #include "analyses/time_varying_terms.hpp"
+#include "assembly/fused_product.hpp"
 #include "excitation/loads_in_time.hpp"
 #include "integrators/second_order_operator.hpp"
 #include "linsolve/newton_matrix.hpp"
@@ -99,8 +100,9 @@ class GearOperator : public SecondOrderOperator {
   int input_dof_ = -1;
   double beta_ = 0;  ///< Rayleigh beta
   SpMat M_, C0_, K0_;
-  Vec mass_diagonal_;  ///< M's diagonal when M is diagonal (empty otherwise)
+  FusedProduct constant_;  ///< M a + C0 v + K0 u, row by row
   Vec f0_;  ///< constant loads: -C v_kin omega_in (drag of the nominal motion), generator torque
+  Vec minus_f0_;
   std::vector<bool> separable_;               ///< per mesh: may lose contact
   std::vector<std::vector<int>> mesh_slots_;  ///< per mesh: pattern slots of its block
   std::vector<std::vector<int>> element_slots_;

@@ -21,6 +21,7 @@ namespace hygear {
 namespace {
 
 constexpr double kTiny = std::numeric_limits<double>::min();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double x, int precision = 6) {
   std::ostringstream s;
@@ -224,11 +225,14 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
   double r1_norm = 0;     // predictor residual
   double load_norm = -1;  // ||F(0, 0, t_af)||, evaluated on demand
   bool converged = false;
+  bool trial_is_final = false;  // w.u_af, w.v_af hold the trial state of the final a1
 
+  // (A norm is finite exactly when every entry is, short of entries above 1e154: one pass
+  // checks both.)
   for (int k = 1; k <= newton_.max_iterations; ++k) {
     evaluate(a1, r);
-    if (r.size() != n || !r.allFinite()) fail_not_finite("residual", k);
     const double r_norm = r.norm();
+    if (r.size() != n || !std::isfinite(r_norm)) fail_not_finite("residual", k);
     report.residual_norm = r_norm;
     if (k == 1) r1_norm = r_norm;
 
@@ -257,13 +261,16 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
     if (k == 1 || !newton_.linear) op.prepare_jacobian(t_af, w.u_af, w.v_af, cm, cc, ck);
     Vec& delta = w.delta;
     op.solve(r, delta);  // delta = J^{-1} r; the correction is -delta
-    if (delta.size() != n || !delta.allFinite()) {
+    const double delta_norm = delta.size() == n ? delta.norm() : kNaN;
+    if (!std::isfinite(delta_norm)) {
       fail_not_finite("Newton correction (singular Newton matrix?)", k);
     }
     a1 -= delta;
     report.newton_iterations = k;
-    const double scale = std::max({a1.norm(), a_n_norm, kTiny});
-    report.correction_norm = delta.norm() / scale;
+    const double a1_norm = a1.norm();
+    if (!std::isfinite(a1_norm)) fail_not_finite("acceleration", k);
+    const double scale = std::max({a1_norm, a_n_norm, kTiny});
+    report.correction_norm = delta_norm / scale;
 
     if (newton_.linear) {
       converged = true;  // one correction solves an affine balance exactly
@@ -272,15 +279,17 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
     // Exact correction (3): the operator is affine between the iterate J was prepared at and
     // the new one (a gear mesh whose contact state did not change): the balance is solved.
     trial(a1);
+    trial_is_final = af == 0;  // then u_af, v_af are u_{n+1}, v_{n+1} for this a1
     if (op.correction_is_exact(t_af, w.u_af, w.v_af)) {
       converged = true;
       break;
     }
     // Correction test (1).
-    if (delta.norm() <= newton_.tolerance * scale) {
+    if (delta_norm <= newton_.tolerance * scale) {
       converged = true;
       break;
     }
+    trial_is_final = false;  // a1 will change
   }
 
   if (!converged) {
@@ -291,10 +300,16 @@ StepReport GeneralizedAlpha::step(SecondOrderOperator& op, double t, double h) {
                          " of ||a|| (tolerance " + num(newton_.tolerance, 3) + ")");
   }
 
-  // Final state from the converged a_{n+1} (the last correction has not been evaluated yet).
-  w.u1 = w.u_pred + (beta * h * h) * a1;
-  w.v1 = w.v_pred + (gamma * h) * a1;
-  if (!w.u1.allFinite() || !w.v1.allFinite() || !a1.allFinite()) {
+  // Final state from the converged a_{n+1} (the last correction has not been evaluated yet,
+  // unless its trial state is already the new state: alpha_f = 0, the same expressions).
+  if (trial_is_final) {
+    w.u1.swap(w.u_af);
+    w.v1.swap(w.v_af);
+  } else {
+    w.u1 = w.u_pred + (beta * h * h) * a1;
+    w.v1 = w.v_pred + (gamma * h) * a1;
+  }
+  if (!w.u1.allFinite() || !w.v1.allFinite()) {  // a1: checked with its norm
     throw NumericalError("state is not finite at " + where(t, h) + " after the step");
   }
   u_.swap(w.u1);

@@ -58,6 +58,10 @@ std::string status_text(int status) {
 struct CholmodSolver::Impl {
   cholmod_common common{};
   cholmod_factor* factor = nullptr;
+  // cholmod_solve2's solution and workspaces, kept between solves (resized by CHOLMOD).
+  cholmod_dense* x = nullptr;
+  cholmod_dense* y = nullptr;
+  cholmod_dense* e = nullptr;
 
   Impl() {
     cholmod_start(&common);
@@ -68,6 +72,8 @@ struct CholmodSolver::Impl {
   }
   ~Impl() {
     if (factor) cholmod_free_factor(&factor, &common);
+    for (cholmod_dense** d : {&x, &y, &e})
+      if (*d) cholmod_free_dense(d, &common);
     cholmod_finish(&common);
   }
 };
@@ -98,7 +104,7 @@ void CholmodSolver::do_factorize(const SpMat& A) {
   check_rcond(cholmod_rcond(impl_->factor, &c));
 }
 
-Vec CholmodSolver::do_solve(const Vec& b) const {
+void CholmodSolver::do_solve(const Vec& b, Vec& x) const {
   cholmod_dense rhs{};
   rhs.nrow = static_cast<std::size_t>(b.size());
   rhs.ncol = 1;
@@ -107,11 +113,10 @@ Vec CholmodSolver::do_solve(const Vec& b) const {
   rhs.x = const_cast<double*>(b.data());  // input only
   rhs.xtype = CHOLMOD_REAL;
   rhs.dtype = CHOLMOD_DOUBLE;
-  cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->factor, &rhs, &impl_->common);
-  if (!x) fail("solve failed: " + status_text(impl_->common.status));
-  Vec result = Eigen::Map<const Vec>(static_cast<const double*>(x->x), b.size());
-  cholmod_free_dense(&x, &impl_->common);
-  return result;
+  if (!cholmod_solve2(CHOLMOD_A, impl_->factor, &rhs, nullptr, &impl_->x, nullptr, &impl_->y,
+                      &impl_->e, &impl_->common))
+    fail("solve failed: " + status_text(impl_->common.status));
+  x = Eigen::Map<const Vec>(static_cast<const double*>(impl_->x->x), b.size());
 }
 
 }  // namespace hygear::linsolve

@@ -42,8 +42,8 @@ void EigenLuSolver::do_factorize(const SpMat& A) {
   check_rcond(max_pivot > 0.0 ? min_pivot / max_pivot : 0.0);
 }
 
-Vec EigenLuSolver::do_solve(const Vec& b) const {
-  return impl_->lu.solve(b);
+void EigenLuSolver::do_solve(const Vec& b, Vec& x) const {
+  x = impl_->lu.solve(b);
 }
 
 }  // namespace hygear::linsolve

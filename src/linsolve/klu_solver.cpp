@@ -79,12 +79,11 @@ void KluSolver::do_factorize(const SpMat& A) {
   check_rcond(c.rcond);
 }
 
-Vec KluSolver::do_solve(const Vec& b) const {
-  Vec x = b;  // klu_solve overwrites the right-hand side with the solution
+void KluSolver::do_solve(const Vec& b, Vec& x) const {
+  x = b;  // klu_solve overwrites the right-hand side with the solution
   const int n = static_cast<int>(b.size());
   if (!klu_solve(impl_->symbolic, impl_->numeric, n, 1, x.data(), &impl_->common))
     fail("solve failed: " + status_text(impl_->common.status));
-  return x;
 }
 
 }  // namespace hygear::linsolve

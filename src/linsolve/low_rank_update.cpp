@@ -1,8 +1,6 @@
 #include "linsolve/low_rank_update.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -11,41 +9,12 @@
 
 namespace hygear {
 
-void low_rank_factor(const Mat& W, double rel_drop, Mat& U, Mat& V) {
-  const int n = static_cast<int>(W.rows());
-  const double scale = W.cwiseAbs().maxCoeff();
-  if (n == 0 || !(scale > 0)) {
-    U.resize(n, 0), V.resize(n, 0);
-    return;
-  }
-  if ((W - W.transpose()).cwiseAbs().maxCoeff() <= 1e-13 * scale) {
-    const Eigen::SelfAdjointEigenSolver<Mat> es(0.5 * (W + W.transpose()));
-    const Vec& l = es.eigenvalues();
-    const double lmax = l.cwiseAbs().maxCoeff();
-    int r = 0;
-    for (int i = 0; i < n; ++i) r += std::abs(l(i)) >= rel_drop * lmax;
-    U.resize(n, r), V.resize(n, r);
-    for (int i = 0, j = 0; i < n; ++i) {
-      if (!(std::abs(l(i)) >= rel_drop * lmax)) continue;
-      U.col(j) = es.eigenvectors().col(i) * std::sqrt(std::abs(l(i)));
-      V.col(j) = l(i) < 0 ? Vec(-U.col(j)) : Vec(U.col(j));
-      ++j;
-    }
-    return;
-  }
-  const Eigen::JacobiSVD<Mat> svd(W, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vec& s = svd.singularValues();
-  int r = 0;
-  for (int i = 0; i < n; ++i) r += s(i) >= rel_drop * s(0);
-  U.resize(n, r), V.resize(n, r);
-  for (int i = 0; i < r; ++i) {
-    U.col(i) = svd.matrixU().col(i) * std::sqrt(s(i));
-    V.col(i) = svd.matrixV().col(i) * std::sqrt(s(i));
-  }
-}
-
-LowRankUpdate::LowRankUpdate(int n, std::vector<int> support, double solve_cost)
-    : n_(n), solve_cost_(solve_cost), support_(std::move(support)), local_(n, -1) {
+LowRankUpdate::LowRankUpdate(int n, std::vector<int> support, double solve_cost, double max_stored)
+    : n_(n),
+      solve_cost_(solve_cost),
+      max_stored_(max_stored),
+      support_(std::move(support)),
+      local_(n, -1) {
   std::sort(support_.begin(), support_.end());
   support_.erase(std::unique(support_.begin(), support_.end()), support_.end());
   for (std::size_t i = 0; i < support_.size(); ++i) {
@@ -55,32 +24,112 @@ LowRankUpdate::LowRankUpdate(int n, std::vector<int> support, double solve_cost)
   }
 }
 
-void LowRankUpdate::set_base(const linsolve::SparseSolver& base) {
+void LowRankUpdate::set_base(const linsolve::SparseSolver& base, const SpMat& J0) {
+  if (J0.rows() != n_ || J0.cols() != n_)
+    throw std::invalid_argument("LowRankUpdate: J0 has the wrong size");
   base_ = &base;
   const int d = support_size();
-  const double nd = static_cast<double>(n_) * d;
-  store_z_ = nd <= kMaxStoredZ && nd <= solve_cost_;
-  if (store_z_) Z_.resize(n_, d);
+  // C: the DOFs of D whose column of J0 has an entry in a row outside D (the pattern decides).
+  coupled_.clear();
+  std::vector<int> position(static_cast<std::size_t>(d), -1);
+  for (int j = 0; j < d; ++j)
+    for (SpMat::InnerIterator it(J0, support_[j]); it; ++it)
+      if (local_[it.row()] < 0) {
+        position[j] = coupled_size();
+        coupled_.push_back(j);
+        break;
+      }
+  const int k = coupled_size();
+  const double nk = static_cast<double>(n_) * k;
+  mode_ = nk <= max_stored_ && nk <= solve_cost_ ? Mode::StoredZ : Mode::TwoSolves;
+  ZRC_.resize(mode_ == Mode::StoredZ ? n_ : 0, mode_ == Mode::StoredZ ? k : 0);
   G_.resize(d, d);
-  Vec e = Vec::Zero(n_);
+  Vec e = Vec::Zero(n_), z;
   for (int j = 0; j < d; ++j) {
     e(support_[j]) = 1.0;
-    const Vec z = base.solve(e);
+    base.solve(e, z);
     e(support_[j]) = 0.0;
-    if (store_z_) Z_.col(j) = z;
     for (int i = 0; i < d; ++i) G_(i, j) = z(support_[i]);
+    if (mode_ != Mode::StoredZ || position[j] < 0) continue;
+    for (int i = 0; i < d; ++i) z(support_[i]) = 0.0;
+    ZRC_.col(position[j]) = z;
   }
+  T_.resize(k, d);
+  if (mode_ != Mode::StoredZ || k == 0) return;
+  Mat GCC(k, k), GC(k, d);
+  for (int i = 0; i < k; ++i) {
+    GC.row(i) = G_.row(coupled_[i]);
+    for (int j = 0; j < k; ++j) GCC(i, j) = G_(coupled_[i], coupled_[j]);
+  }
+  const Eigen::PartialPivLU<Mat> lu(GCC);
+  T_ = lu.solve(GC);
+  // A fixed, generic combination of the columns of E_D: checks Z_R = Z_R,C T once per base.
+  Vec w(d);
+  for (int j = 0; j < d; ++j) w(j) = std::sin(1.0 + 0.7 * j);
+  if (!(lu.rcond() > 1e-12) || !compression_verified(w)) {
+    mode_ = Mode::TwoSolves;
+    ZRC_.resize(0, 0), T_.resize(0, 0);
+  }
+}
+
+bool LowRankUpdate::compression_verified(const Vec& w) const {
+  Vec e = Vec::Zero(n_), z;
+  for (int j = 0; j < support_size(); ++j) e(support_[j]) = w(j);
+  base_->solve(e, z);
+  Vec approx = ZRC_ * (T_ * w);
+  for (int i : support_) z(i) = approx(i) = 0.0;  // rows R only
+  const double err = (z - approx).norm(), scale = z.norm();
+  return std::isfinite(err) && err <= 1e-12 * scale + 1e-300;
 }
 
 void LowRankUpdate::clear() {
   r_ = 0;
 }
 
+LowRankUpdate::TermWorkspace::TermWorkspace(int n)
+    : sym(n, n), U(n, n), V(n, n), eigen(n), svd(n, n, Eigen::ComputeFullU | Eigen::ComputeFullV) {}
+
+LowRankUpdate::TermWorkspace& LowRankUpdate::workspace(int n) {
+  if (static_cast<int>(term_workspaces_.size()) <= n) term_workspaces_.resize(n + 1);
+  auto& w = term_workspaces_[static_cast<std::size_t>(n)];
+  if (!w) w = std::make_unique<TermWorkspace>(n);
+  return *w;
+}
+
+int LowRankUpdate::factor_term(const Mat& W, double rel_drop) {
+  const int n = static_cast<int>(W.rows());
+  const double scale = n == 0 ? 0.0 : W.cwiseAbs().maxCoeff();
+  if (!(scale > 0)) return 0;
+  TermWorkspace& w = workspace(n);
+  int r = 0;
+  if ((W - W.transpose()).cwiseAbs().maxCoeff() <= 1e-13 * scale) {
+    // Symmetric: W = P L P^T, U = P |L|^(1/2), V = U sign(L).
+    w.sym = 0.5 * (W + W.transpose());
+    w.eigen.compute(w.sym);
+    const Vec& l = w.eigen.eigenvalues();
+    const double lmax = l.cwiseAbs().maxCoeff();
+    for (int i = 0; i < n; ++i) {
+      if (!(std::abs(l(i)) >= rel_drop * lmax)) continue;
+      w.U.col(r) = w.eigen.eigenvectors().col(i) * std::sqrt(std::abs(l(i)));
+      w.V.col(r) = w.U.col(r) * (l(i) < 0 ? -1.0 : 1.0);
+      ++r;
+    }
+    return r;
+  }
+  // Non-symmetric (carrier-frame terms): W = U_s S V_s^T, U = U_s S^(1/2), V = V_s S^(1/2).
+  w.svd.compute(W);
+  const Vec& s = w.svd.singularValues();
+  for (int i = 0; i < n && s(i) >= rel_drop * s(0); ++i, ++r) {
+    w.U.col(r) = w.svd.matrixU().col(i) * std::sqrt(s(i));
+    w.V.col(r) = w.svd.matrixV().col(i) * std::sqrt(s(i));
+  }
+  return r;
+}
+
 void LowRankUpdate::add(const std::vector<int>& dofs, const Mat& W, double rel_drop) {
-  Mat Ue, Ve;
-  low_rank_factor(W, rel_drop, Ue, Ve);
-  const int re = static_cast<int>(Ue.cols());
+  const int re = factor_term(W, rel_drop);
   if (re == 0) return;
+  const TermWorkspace& w = *term_workspaces_[static_cast<std::size_t>(W.rows())];
   const int d = support_size();
   if (U_.rows() != d || U_.cols() < r_ + re) {
     const int cap = std::max<int>(2 * (r_ + re), 16);
@@ -90,8 +139,9 @@ void LowRankUpdate::add(const std::vector<int>& dofs, const Mat& W, double rel_d
   for (std::size_t i = 0; i < dofs.size(); ++i) {
     const int l = local_.at(dofs[i]);
     if (l < 0) throw std::logic_error("LowRankUpdate: DOF outside the support");
-    U_.block(l, r_, 1, re) += Ue.row(static_cast<int>(i));
-    V_.block(l, r_, 1, re) += Ve.row(static_cast<int>(i));
+    const int row = static_cast<int>(i);
+    U_.block(l, r_, 1, re) += w.U.block(row, 0, 1, re);
+    V_.block(l, r_, 1, re) += w.V.block(row, 0, 1, re);
   }
   r_ += re;
 }
@@ -135,20 +185,26 @@ Vec LowRankUpdate::solve(const Vec& b) const {
 
 void LowRankUpdate::solve(const Vec& b, Vec& x) const {
   if (!base_) throw std::logic_error("LowRankUpdate: no factored base matrix");
-  x = base_->solve(b);
+  base_->solve(b, x);  // y = J0^{-1} b
   if (r_ == 0) return;
   const int d = support_size();
   yd_.resize(d);
   for (int i = 0; i < d; ++i) yd_(i) = x(support_[i]);
-  s_ = lu_.solve(V_.leftCols(r_).transpose() * yd_);
-  us_.noalias() = U_.leftCols(r_) * s_;
-  if (store_z_) {
-    x.noalias() -= Z_ * us_;
+  rhs_.noalias() = V_.leftCols(r_).transpose() * yd_;
+  s_ = lu_.solve(rhs_);
+  us_.noalias() = U_.leftCols(r_) * s_;  // x = y - Z_D us
+  if (mode_ == Mode::StoredZ) {
+    if (coupled_size() > 0) {
+      t_.noalias() = T_ * us_;
+      x.noalias() -= ZRC_ * t_;  // rows R (ZRC_ is zero on D)
+    }
+    yd_.noalias() = G_ * us_;  // rows D
+    for (int i = 0; i < d; ++i) x(support_[i]) -= yd_(i);
     return;
   }
   rhs_ = b;  // J0 x = b - E_D U_D s
   for (int i = 0; i < d; ++i) rhs_(support_[i]) -= us_(i);
-  x = base_->solve(rhs_);
+  base_->solve(rhs_, x);
 }
 
 }  // namespace hygear

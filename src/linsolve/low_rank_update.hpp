@@ -13,9 +13,18 @@
 // Every U_e lives on the fixed DOF set D (the union of the elements' DOFs, d = |D| << n), so
 // Z = Z_D U_D with Z_D = J0^{-1} E_D computed once per factorization of J0 (d solves), and
 // S = I + V_D^T G U_D with G = E_D^T Z_D (d x d): updating W costs no sparse solve at all.
-// When applying Z_D (n x d, dense) would cost more than a solve with J0 (n d > solve_cost), or
-// Z_D would be large (n d > kMaxStoredZ), only G is kept and a solve makes two solves with J0:
+// Z_D is stored compressed: with R the DOFs outside D and C the DOFs of D that J0 couples to R
+// (k = |C|, e.g. the one gear body an FE line hangs from), the rows R of J0 Z_D = E_D read
+// J_RR Z_R + J_RC Z_C = 0, so Z_R = -J_RR^{-1} J_RC Z_C: rank k. Taking the columns C,
+// Z_R,C = -J_RR^{-1} J_RC Z_CC, hence
+//   Z_R = Z_R,C T,  T = Z_CC^{-1} Z_C  (k x d; Z_CC = G_CC, a principal block of J0^{-1}),
+// and applying Z costs n k + d^2 instead of n d (checked at set-up against one extra solve).
+// When applying Z_R,C (n x k) would cost more than a solve with J0 (n k > solve_cost), or it
+// would be large (n k > max_stored), only G is kept and a solve makes two solves with J0:
 // x = J0^{-1} (b - E_D U_D S^{-1} V_D^T y_D), y = J0^{-1} b.
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <memory>
 #include <vector>
 
 #include "core/types.hpp"
@@ -23,22 +32,26 @@
 
 namespace hygear {
 
-/// W = U V^T (W square, small, dense); terms below rel_drop * max are left out (U, V may have
-/// zero columns, e.g. for W = 0).
-void low_rank_factor(const Mat& W, double rel_drop, Mat& U, Mat& V);
-
-/// Largest n d for which Z_D = J0^{-1} E_D is stored (8 bytes each: 32 MB).
+/// Largest n k for which the compressed Z_D (n x k, see above) is stored (8 bytes each: 32 MB).
 constexpr double kMaxStoredZ = 4e6;
 
 class LowRankUpdate {
  public:
-  /// n: size of J0; support: the global DOFs the updates may touch (D); solve_cost: the flops of
-  /// one solve with J0 (e.g. 2 nnz(J0)); infinite (default) always keeps Z_D when it fits.
-  LowRankUpdate(int n, std::vector<int> support, double solve_cost = 1e300);
+  /// How a solve applies Z_D = J0^{-1} E_D.
+  enum class Mode {
+    StoredZ,   ///< Z_D kept (compressed to n x k): one solve with J0 per solve
+    TwoSolves  ///< only G kept: two solves with J0 per solve
+  };
 
-  /// J0 has been (re)factorized by base: recomputes Z_D = J0^{-1} E_D and G. base must outlive
-  /// this object (or the next set_base).
-  void set_base(const linsolve::SparseSolver& base);
+  /// n: size of J0; support: the global DOFs the updates may touch (D); solve_cost: the flops of
+  /// one solve with J0 (e.g. 4 nnz(J0)); infinite (default) always keeps Z_D when it fits;
+  /// max_stored: the largest n k kept.
+  LowRankUpdate(int n, std::vector<int> support, double solve_cost = 1e300,
+                double max_stored = kMaxStoredZ);
+
+  /// J0 (its pattern decides the coupled set C) has been (re)factorized by base: recomputes
+  /// Z_D and G. base must outlive this object (or the next set_base).
+  void set_base(const linsolve::SparseSolver& base, const SpMat& J0);
 
   /// Removes every term W_e.
   void clear();
@@ -52,27 +65,46 @@ class LowRankUpdate {
 
   /// x = J^{-1} b with the last factor().
   Vec solve(const Vec& b) const;
-  /// The same into x (no allocation when Z_D is stored).
+  /// The same into x (x distinct from b; no allocation once the workspaces have their size).
   void solve(const Vec& b, Vec& x) const;
-  /// Z_D = J0^{-1} E_D is kept; otherwise a solve costs two J0 solves.
-  bool stores_z() const { return store_z_; }
+  Mode mode() const { return mode_; }
+  /// k = |C|: the columns of Z_D stored (0 when J0 couples D to nothing else).
+  int coupled_size() const { return static_cast<int>(coupled_.size()); }
 
   int rank() const { return r_; }
   int support_size() const { return static_cast<int>(support_.size()); }
 
  private:
+  /// Decomposition workspaces for the terms of one size (reused: add() does not allocate).
+  struct TermWorkspace {
+    explicit TermWorkspace(int n);
+    Mat sym, U, V;  ///< n x n; the first rank columns of U, V used
+    Eigen::SelfAdjointEigenSolver<Mat> eigen;
+    Eigen::JacobiSVD<Mat> svd;
+  };
+  /// W = U V^T into the workspace of W's size; terms below rel_drop * max are left out.
+  /// Returns the rank (0 for W = 0).
+  int factor_term(const Mat& W, double rel_drop);
+  TermWorkspace& workspace(int n);
+
+  /// Z_R = Z_R,C T reproduces one more solve J0^{-1} E_D w to 1e-12 (else: two solves).
+  bool compression_verified(const Vec& w) const;
+
   int n_;
-  double solve_cost_;
+  double solve_cost_, max_stored_;
   std::vector<int> support_;
-  std::vector<int> local_;  ///< global DOF -> position in support_, or -1
+  std::vector<int> local_;    ///< global DOF -> position in support_, or -1
+  std::vector<int> coupled_;  ///< C: positions in support_ of the DOFs J0 couples outside D
   const linsolve::SparseSolver* base_ = nullptr;
-  Mat Z_;      ///< n x d: J0^{-1} E_D
+  Mat ZRC_;    ///< n x k: the columns C of J0^{-1} E_D, rows of D zeroed (Mode::StoredZ)
+  Mat T_;      ///< k x d: G_CC^{-1} G_C
   Mat G_;      ///< d x d: E_D^T J0^{-1} E_D
   Mat U_, V_;  ///< d x capacity, first r_ columns used
   int r_ = 0;
   Eigen::PartialPivLU<Mat> lu_;
-  bool store_z_ = true;
-  mutable Vec yd_, s_, us_, rhs_;  ///< solve workspaces
+  Mode mode_ = Mode::StoredZ;
+  mutable Vec yd_, s_, us_, t_, rhs_;                            ///< solve workspaces
+  std::vector<std::unique_ptr<TermWorkspace>> term_workspaces_;  ///< by term size
 };
 
 }  // namespace hygear

@@ -114,7 +114,7 @@ NewtonMatrix::Base& NewtonMatrix::base_for(double m, double c, double k) {
     // A solve with J0 sweeps its factor forward and backward: about 4 nnz(J0) with fill-in
     // (measured on the gearbox with a 3036-DOF line: applying Z then beats a second solve).
     b->update = std::make_unique<LowRankUpdate>(n_, support_, 4.0 * b->J0.nonZeros());
-    b->update->set_base(*b->solver);
+    b->update->set_base(*b->solver, b->J0);
   }
   if (bases_.size() >= kCachedBases) bases_.pop_back();
   bases_.insert(bases_.begin(), std::move(b));
@@ -212,7 +212,7 @@ void NewtonMatrix::solve(const Vec& b, Vec& x) const {
         cholesky_.solve(b, x);
       break;
     case Strategy::Refactor:
-      x = solver_->solve(b);
+      solver_->solve(b, x);
       break;
     default:
       current_->update->solve(b, x);

@@ -41,11 +41,19 @@ void SolverBase::factorize(const SpMat& A) {
 }
 
 Vec SolverBase::solve(const Vec& b) const {
+  Vec x;
+  solve(b, x);
+  return x;
+}
+
+void SolverBase::solve(const Vec& b, Vec& x) const {
   if (!factorized_) fail("solve() called without a successful factorize()");
   if (b.size() + 1 != static_cast<Eigen::Index>(outer_.size()))
     throw std::invalid_argument(name() + ": right-hand side has size " + std::to_string(b.size()) +
                                 ", matrix has " + std::to_string(outer_.size() - 1) + " rows");
-  return do_solve(b);
+  if (&b == &x) throw std::invalid_argument(name() + ": solve(b, x) needs x distinct from b");
+  x.resize(b.size());
+  do_solve(b, x);
 }
 
 void SolverBase::fail(const std::string& reason) const {

@@ -15,6 +15,7 @@ class SolverBase : public SparseSolver {
   void analyze_pattern(const SpMat& A) final;
   void factorize(const SpMat& A) final;
   Vec solve(const Vec& b) const final;
+  void solve(const Vec& b, Vec& x) const final;
   int factorizations() const final { return factorizations_; }
   int analyses() const final { return analyses_; }
 
@@ -23,8 +24,9 @@ class SolverBase : public SparseSolver {
   virtual void do_analyze(const SpMat& A) = 0;
   /// Numeric factorization on the analysed pattern; throws via fail() on singularity.
   virtual void do_factorize(const SpMat& A) = 0;
-  /// x = A^{-1} b with the current (successful) factorization; b has the right size.
-  virtual Vec do_solve(const Vec& b) const = 0;
+  /// x = A^{-1} b with the current (successful) factorization; b and x have the right size
+  /// and do not alias.
+  virtual void do_solve(const Vec& b, Vec& x) const = 0;
 
   /// Throws NumericalError("<name>: <reason>").
   [[noreturn]] void fail(const std::string& reason) const;

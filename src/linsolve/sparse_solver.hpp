@@ -27,6 +27,9 @@ class SparseSolver {
   virtual void factorize(const SpMat& A) = 0;
   /// x = A^{-1} b with the last factorization. Throws NumericalError if none is available.
   virtual Vec solve(const Vec& b) const = 0;
+  /// The same into x (resized to b's size; must not alias b). Backends reuse their workspaces,
+  /// so a time loop's solves do not allocate once x has its size.
+  virtual void solve(const Vec& b, Vec& x) const = 0;
   /// Number of numeric factorizations done so far (for refactorisation policies and benchmarks).
   /// Only successful factorizations are counted.
   virtual int factorizations() const = 0;

@@ -3,6 +3,7 @@
 #include <umfpack.h>
 
 #include <string>
+#include <vector>
 
 namespace hygear::linsolve {
 
@@ -53,6 +54,8 @@ struct UmfpackSolver::Impl {
   double control[UMFPACK_CONTROL];
   double info[UMFPACK_INFO];
   SpMat matrix;  ///< copy of the factorized matrix: umfpack_di_solve's iterative refinement uses A
+  mutable std::vector<int> wi;    ///< umfpack_di_wsolve workspace (n)
+  mutable std::vector<double> w;  ///< umfpack_di_wsolve workspace (5 n with refinement)
 
   Impl() { umfpack_di_defaults(control); }
   ~Impl() {
@@ -92,14 +95,14 @@ void UmfpackSolver::do_factorize(const SpMat& A) {
   check_rcond(impl_->info[UMFPACK_RCOND]);
 }
 
-Vec UmfpackSolver::do_solve(const Vec& b) const {
-  Vec x(b.size());
+void UmfpackSolver::do_solve(const Vec& b, Vec& x) const {
   const SpMat& A = impl_->matrix;
-  const int status =
-      umfpack_di_solve(UMFPACK_A, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), x.data(),
-                       b.data(), impl_->numeric, impl_->control, impl_->info);
+  const auto n = static_cast<std::size_t>(b.size());
+  impl_->wi.resize(n), impl_->w.resize(5 * n);
+  const int status = umfpack_di_wsolve(
+      UMFPACK_A, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), x.data(), b.data(),
+      impl_->numeric, impl_->control, impl_->info, impl_->wi.data(), impl_->w.data());
   if (status != UMFPACK_OK) fail("solve failed: " + status_text(status));
-  return x;
 }
 
 }  // namespace hygear::linsolve

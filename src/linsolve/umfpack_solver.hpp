@@ -22,7 +22,7 @@ class UmfpackSolver final : public SolverBase {
  private:
   void do_analyze(const SpMat& A) override;
   void do_factorize(const SpMat& A) override;
-  Vec do_solve(const Vec& b) const override;
+  void do_solve(const Vec& b, Vec& x) const override;
 
   struct Impl;  // keeps umfpack.h out of this header
   std::unique_ptr<Impl> impl_;

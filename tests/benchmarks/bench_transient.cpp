@@ -13,8 +13,11 @@
 // the fixed factor of J0 (forward + backward, the backend's) and prints the step / solve ratio, and
 // the peak resident memory of each model (VmHWM, reset between models).
 //
-// Usage: hygear_bench [--quick] [--repeat R] [--discs N] [--large]
-//   --quick     10x fewer steps;  --repeat R: best of R runs per row (default 1).
+// Usage: hygear_bench [--quick] [--repeat R] [--discs N] [--large] [--strategy S] [--solver B]
+//                     [--steps N]
+//   --quick     10x fewer steps;  --repeat R: best of R runs per row (default 1);
+//   --strategy, --solver: only the rows of that strategy / backend (e.g. for a profile);
+//   --steps N: N steps for the line models (default 200 and 20).
 #include <unistd.h>
 
 #include <algorithm>
@@ -101,10 +104,11 @@ double solve_seconds(const GearSystem& system, const std::string& solver, double
   s->analyze_pattern(J);
   s->factorize(J);
   const Vec b = Vec::Ones(J.rows());
+  Vec x(J.rows());
   double best = 1e300;
   for (int k = 0; k < 20; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    const Vec x = s->solve(b);
+    s->solve(b, x);  // the time loop's form: into a vector of the right size
     best = std::min(best,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (!x.allFinite()) throw std::runtime_error("solve is not finite");
@@ -156,6 +160,8 @@ Result run(const GearSystem& system, const std::string& strategy, const std::str
 int main(int argc, char** argv) {
   bool quick = false, large = false;
   int repeat = 1, discs = 750;
+  std::string only_strategy, only_solver;
+  long line_steps = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick")
@@ -166,8 +172,15 @@ int main(int argc, char** argv) {
       discs = std::max(1, std::atoi(argv[++i]));
     else if (a == "--large")
       large = true;
+    else if (a == "--strategy" && i + 1 < argc)
+      only_strategy = argv[++i];
+    else if (a == "--solver" && i + 1 < argc)
+      only_solver = argv[++i];
+    else if (a == "--steps" && i + 1 < argc)
+      line_steps = std::max(2L, std::atol(argv[++i]));
     else {
-      std::cerr << "usage: hygear_bench [--quick] [--repeat R] [--discs N] [--large]\n";
+      std::cerr << "usage: hygear_bench [--quick] [--repeat R] [--discs N] [--large] "
+                   "[--strategy S] [--solver B] [--steps N]\n";
       return a == "--help" || a == "-h" ? 0 : 2;
     }
   }
@@ -181,7 +194,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> temp_cases;
   auto add_chain = [&](int n, long steps) {
     temp_cases.push_back(write_temp(chain_case(n), n));
-    models.push_back({"wtg+line" + std::to_string(n), temp_cases.back(), steps});
+    models.push_back(
+        {"wtg+line" + std::to_string(n), temp_cases.back(), line_steps > 0 ? line_steps : steps});
   };
   add_chain(discs, 200);
   if (large) add_chain(25000, 20);
@@ -197,6 +211,9 @@ int main(int argc, char** argv) {
     Vec ref_u;
     for (const std::string& strategy : linsolve::strategy_names())
       for (const std::string& solver : linsolve::solver_names()) {
+        if ((!only_strategy.empty() && strategy != only_strategy) ||
+            (!only_solver.empty() && solver != only_solver))
+          continue;
         const linsolve::Strategy st = linsolve::parse_strategy(strategy);
         const bool dense = st == linsolve::Strategy::Dense ||
                            (st == linsolve::Strategy::Auto && n <= linsolve::kDenseMaxDofs);

@@ -271,3 +271,27 @@ TEST_CASE("solve before factorize, misuse and bad input", "[linsolve]") {
     }
   }
 }
+
+TEST_CASE("solve into a vector equals solve and keeps the vector's storage", "[linsolve]") {
+  const int n = 300;
+  const SpMat A = spd_matrix(n, 21);
+  for (const auto& name : solver_names()) {
+    SECTION(name) {
+      auto s = make_solver(name);
+      s->analyze_pattern(A);
+      s->factorize(A);
+      Vec x;
+      s->solve(random_vector(n, 1), x);  // sizes x
+      const double* storage = x.data();
+      for (unsigned k = 2; k < 6; ++k) {
+        const Vec b = random_vector(n, k);
+        s->solve(b, x);
+        CHECK(x.data() == storage);  // no reallocation in a time loop
+        CHECK((x - s->solve(b)).norm() <= 1e-14 * x.norm());
+        CHECK(relative_residual(A, x, b) < 1e-12);
+      }
+      Vec b = random_vector(n, 9);
+      CHECK_THROWS_AS(s->solve(b, b), std::invalid_argument);  // x must not alias b
+    }
+  }
+}
