@@ -1,16 +1,20 @@
 // The transient analysis's equations of motion (contact loss off) as data: constant matrices,
 // per-stage rotating elements and per-mesh couplings as trigonometric polynomials of the carrier
 // angle, mesh stiffness variations as Fourier series of the mesh phase, errors and loads.
-// Format: doc/export-format.md. The angle dependence is fitted from samples at kSamples carrier
-// angles (a discrete Fourier transform, exact for trigonometric polynomials of degree < 4) and
-// checked at carrier angles off the sampling grid; the deviations go into the JSON ("checks").
+// Format: doc/export-format.md. The angle dependence is fitted by AngleSeries (samples at 2 H + 1
+// carrier angles, a discrete Fourier transform exact for trigonometric polynomials of degree H)
+// and checked at carrier angles off the sampling grid; the deviations go into the JSON
+// ("checks").
 #include "analyses/time_varying_export.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
 
 #include "analyses/mesh_excitation.hpp"
 #include "analyses/static_analysis.hpp"
+#include "assembly/angle_series.hpp"
 #include "core/errors.hpp"
 #include "excitation/mesh_stiffness.hpp"
 #include "output/json_file.hpp"
@@ -20,51 +24,39 @@ namespace hygear {
 
 namespace {
 
-constexpr int kSamples = 8;  // carrier angles 2 pi k / 8: exact up to degree 3
 constexpr double kCheckAngles[] = {0.3719, 1.9113, 4.4021};  // off the sampling grid [rad]
 
-double magnitude(double x) {
-  return std::abs(x);
-}
-double magnitude(const Vec& x) {
-  return x.norm();
-}
-double magnitude(const SpMat& x) {
-  return x.norm();
+// Coefficients [c0, c1, s1, c2, s2, ...] of x(phi) = c0 + sum_j (c_j cos j phi + s_j sin j phi)
+// by AngleSeries (exact for trigonometric polynomials of the degree, checked off the sampling
+// grid). fixed: the quantity does not depend on phi (c0 = its value, every other coefficient
+// exactly 0). deviation: the largest |direct - fitted| / max |direct| at the check angles.
+std::vector<Vec> trig_fit(const std::function<Vec(double)>& sample, int degree, double& deviation,
+                          bool fixed = false) {
+  AngleSeries series;
+  deviation = series.fit(sample, fixed ? 0 : degree);
+  const Mat c = series.coefficients();
+  std::vector<Vec> coef(static_cast<std::size_t>(2 * degree + 1), Vec::Zero(c.rows()));
+  for (int p = 0; p < c.cols(); ++p) coef[static_cast<std::size_t>(p)] = c.col(p);
+  return coef;
 }
 
-// Coefficients [c0, c1, s1, c2, s2, ...] of x(phi) = c0 + sum_j (c_j cos j phi + s_j sin j phi)
-// from samples at phi_k = 2 pi k / kSamples (discrete Fourier transform). fixed: the quantity
-// does not depend on phi (c0 = its value, every other coefficient exactly 0); still checked.
-// deviation: largest |direct - fitted| / |direct| at kCheckAngles.
-template <class T, class F>
-std::vector<T> trig_fit(F sample, int degree, double& deviation, bool fixed = false) {
-  std::vector<T> x;
-  for (int k = 0; k < kSamples; ++k) x.push_back(sample(2 * kPi * k / kSamples));
-  std::vector<T> coef;
-  T c0 = x[0] * (1.0 / kSamples);
-  for (int k = 1; k < kSamples; ++k) c0 = c0 + x[k] * (1.0 / kSamples);
-  coef.push_back(fixed ? x[0] : c0);  // a quantity fixed in space: its value, exactly
-  for (int j = 1; j <= degree; ++j)
-    for (int sine = 0; sine < 2; ++sine) {
-      T c = x[0] * 0.0;
-      for (int k = 0; k < kSamples; ++k) {
-        const double phi = 2 * kPi * j * k / kSamples;
-        c = c + x[k] * ((2.0 / kSamples) * (sine ? std::sin(phi) : std::cos(phi)));
-      }
-      coef.push_back(fixed ? T(x[0] * 0.0) : c);
-    }
-  // Check: the fitted polynomial against direct evaluation off the sampling grid.
-  double err = 0, scale = 0;
-  for (double phi : kCheckAngles) {
-    const T direct = sample(phi);
-    T fitted = coef[0];
-    for (int j = 1; j <= degree; ++j)
-      fitted = fitted + coef[2 * j - 1] * std::cos(j * phi) + coef[2 * j] * std::sin(j * phi);
-    err = std::max(err, magnitude(T(direct - fitted)));
-    scale = std::max(scale, magnitude(direct));
+// The same for a sparse matrix of one pattern at every angle (its values are fitted).
+std::vector<SpMat> trig_fit_sparse(const std::function<SpMat(double)>& sample, int degree,
+                                   double& deviation) {
+  const SpMat pattern = sample(0.0);
+  auto values = [&](double phi) {
+    const SpMat a = sample(phi);
+    if (a.nonZeros() != pattern.nonZeros() ||
+        !std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), pattern.innerIndexPtr()))
+      throw std::logic_error("export: a rotating element's pattern depends on the angle");
+    return Vec(Eigen::Map<const Vec>(a.valuePtr(), a.nonZeros()));
+  };
+  std::vector<SpMat> coef;
+  for (const Vec& c : trig_fit(values, degree, deviation)) {
+    SpMat m = pattern;
+    Eigen::Map<Vec>(m.valuePtr(), m.nonZeros()) = c;
+    coef.push_back(m);
   }
-  deviation = scale > 0 ? err / scale : err;
   return coef;
 }
 
@@ -264,8 +256,8 @@ nlohmann::json export_time_varying_system(const GearSystem& system, const std::s
                          {"carrier_speed_rad_per_s", omega}};
     for (bool damping : {false, true}) {
       double dev = 0;
-      const std::vector<SpMat> coef = trig_fit<SpMat>(
-          [&](double phi) {
+      const std::vector<SpMat> coef = trig_fit_sparse(
+          [&](double phi) -> SpMat {
             return element_sum(model, as.elements(stage_at(model, static_cast<int>(s), phi)), n,
                                static_cast<int>(s), damping);
           },
@@ -300,24 +292,25 @@ nlohmann::json export_time_varying_system(const GearSystem& system, const std::s
     const int s = mesh.stage;
     auto coupling = [&](double phi) { return as.mesh_couplings(stage_at(model, s, phi))[m]; };
     double dev = 0;
-    const std::vector<Vec> g = trig_fit<Vec>(
-        [&](double phi) {
+    const std::vector<Vec> g = trig_fit(
+        [&](double phi) -> Vec {
           const MeshCoupling mc = coupling(phi);
           return full_vector(mc.dofs, mc.g, n);
         },
         1, dev, s < 0);
     g_dev = std::max(g_dev, dev);
-    const std::vector<Vec> h = trig_fit<Vec>(
-        [&](double phi) {
+    const std::vector<Vec> h = trig_fit(
+        [&](double phi) -> Vec {
           const MeshCoupling mc = coupling(phi);
           return full_vector(mc.dofs, mc.h, n);
         },
         1, dev, s < 0);
     g_dev = std::max(g_dev, dev);
-    const std::vector<double> e = trig_fit<double>(
-        [&](double phi) {
+    const std::vector<Vec> e = trig_fit(
+        [&](double phi) -> Vec {
           const Configuration c = stage_at(model, s, phi);
-          return mesh_position_error(no_runout, static_cast<int>(m), coupling(phi), c, {});
+          return Vec::Constant(
+              1, mesh_position_error(no_runout, static_cast<int>(m), coupling(phi), c, {}));
         },
         1, dev, s < 0);
     e_dev = std::max(e_dev, dev);
@@ -342,7 +335,7 @@ nlohmann::json export_time_varying_system(const GearSystem& system, const std::s
          {{"mean", ex[m].error.mean},
           {"amplitude", ex[m].error.amplitude},
           {"phase_rad", ex[m].error.phase}}},
-        {"position_error_m", {{"0", e[0]}, {"cos1", e[1]}, {"sin1", e[2]}}},
+        {"position_error_m", {{"0", e[0](0)}, {"cos1", e[1](0)}, {"sin1", e[2](0)}}},
     };
     for (int i = 0; i < 7; ++i) {  // the peer's k(theta) against HyGear's
       const double theta = 0.9 * i - 2.1;

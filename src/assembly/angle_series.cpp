@@ -42,6 +42,14 @@ double AngleSeries::fit(const std::function<Vec(double)>& x, int degree) {
   return scale > 0 ? worst / scale : worst;
 }
 
+Mat AngleSeries::coefficients() const {
+  Mat c = Mat::Zero(size(), 2 * degree_ + 1);
+  c.col(0) = constant_;
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    c.row(rows_[r]).tail(2 * degree_) = harmonics_.row(static_cast<Eigen::Index>(r));
+  return c;
+}
+
 void AngleSeries::evaluate(double phi, Eigen::Ref<Vec> out) const {
   out = constant_;
   if (rows_.empty()) return;

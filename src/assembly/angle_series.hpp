@@ -25,6 +25,9 @@ class AngleSeries {
   int size() const { return static_cast<int>(constant_.size()); }
   /// out = x(phi); out must have size() entries (no allocation).
   void evaluate(double phi, Eigen::Ref<Vec> out) const;
+  int degree() const { return degree_; }
+  /// size() x (2 degree + 1): a_0, a_1, b_1, a_2, b_2, ... of every entry.
+  Mat coefficients() const;
 
  private:
   Vec constant_;           ///< a_0

@@ -182,11 +182,18 @@ void check_case(const std::vector<std::string>& overrides, const std::string& ta
       CHECK((x.h(static_cast<int>(m), t) - h).norm() <= 1e-13 * std::max(h.norm(), 1e-300));
     }
   }
-  // Planet meshes do turn (the fit is not trivially constant); parallel ones do not.
+  // Parallel meshes do not turn (their harmonics are exactly zero). Planet meshes with a body
+  // in the fixed frame (the floating sun) do, so the fit is not trivially constant; a ring-planet
+  // mesh whose ring has no translations lies in the carrier frame and its g is constant (its
+  // harmonics are round-off, which the fit drops).
+  int turning = 0;
   for (std::size_t m = 0; m < x.j["meshes"].size(); ++m) {
     const bool planet = x.j["meshes"][m]["stage"].get<int>() >= 0;
-    CHECK((x.G[1].col(m).norm() + x.G[2].col(m).norm() > 0) == planet);
+    const double harmonics = x.G[1].col(m).norm() + x.G[2].col(m).norm();
+    if (!planet) CHECK(harmonics == 0);
+    if (planet && harmonics > 1e-3 * x.G[0].col(m).norm()) ++turning;
   }
+  CHECK(turning >= 3);
 
   // u0: the static equilibrium of the exported data (mean stiffness, output rotation held).
   const json& s0 = x.j["initial_static"];
