@@ -1,0 +1,39 @@
+#pragma once
+// In-plane two-node Timoshenko beam (6 x 6, local DOFs ux1, uy1, rz1, ux2, uy2, rz2 along the
+// element axis x) with the interdependent interpolation, exact for a beam without span load:
+// v(xi) and psi(xi) with phi = 12 E I / (kappa G A L^2) (Reddy, J. N., "On locking-free shear
+// deformable beam finite elements", Comput. Methods Appl. Mech. Engrg. 149 (1997) 113, the IIE
+// element). Stiffness and consistent mass integrate those shape functions (Gauss, exact):
+//   K = int EA ux'^2 + EI psi'^2 + kappa G A (v' - psi)^2 dx,
+//   M = int rho_A (ux^2 + v^2) + rho_I psi^2 dx,
+// so the rotary inertia sits on the rotation unknown psi (not on the slope v'), and the ring
+// assembled from these elements (ring_matrices) in the polar node DOFs (w, u, psi) of RingMesh.
+#include "core/types.hpp"
+#include "model/ring_fe.hpp"
+
+namespace hygear {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+struct BeamElementMatrices {
+  Mat6 K, M;
+};
+
+/// The element of length L [m] in its local frame.
+BeamElementMatrices planar_timoshenko_element(const RingSection& s, double length);
+
+/// Interdependent shape functions at xi = x / L in [0, 1] for (uy1, rz1, uy2, rz2): transverse
+/// displacement v and section rotation psi. phi: the shear parameter (0: Euler-Bernoulli).
+void timoshenko_shape(double xi, double length, double phi, double v[4], double psi[4]);
+
+struct RingMatrices {
+  SpMat K, M;  ///< 3 N x 3 N, node j's DOFs 3 j + (0: w, 1: u, 2: psi)
+};
+
+/// The whole free ring (no supports).
+RingMatrices ring_matrices(const RingMesh& ring);
+
+/// Angle of node j [rad].
+double ring_node_angle(const RingMesh& ring, int j);
+
+}  // namespace hygear

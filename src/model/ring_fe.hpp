@@ -1,0 +1,40 @@
+#pragma once
+// The flexible ring gear as a finite-element rim (issue 10): a closed circle of straight
+// two-node in-plane Timoshenko beams through the rim's centroid (doc/theory.md §14). Node j
+// sits at angle theta_j = first_node_angle + 2 pi j / elements on the neutral radius, with the
+// DOFs (w radial outward, u tangential in +theta, psi section rotation about +z) [m, m, rad].
+// SI units throughout.
+
+namespace hygear {
+
+struct RingSection {
+  double area = 0;             ///< rim cross-section below the tooth root [m^2]
+  double inertia = 0;          ///< second moment about the axis normal to the ring plane [m^4]
+  double youngs_modulus = 0;   ///< [Pa]
+  double poisson_ratio = 0.3;  ///< [-]
+  double density = 0;          ///< [kg/m^3]
+  double shear_factor = 0;     ///< kappa (Cowper 1966 for the section) [-]
+  double added_mass_per_length = 0;     ///< the teeth, smeared on the rim [kg/m]
+  double added_inertia_per_length = 0;  ///< the teeth's rotary inertia about the rim [kg m]
+  bool shear = true;                    ///< false: Euler-Bernoulli (shear rigid)
+  bool rotary_inertia = true;           ///< false: no rho I on psi
+
+  double shear_modulus() const { return youngs_modulus / (2 * (1 + poisson_ratio)); }
+};
+
+struct RingMesh {
+  double radius = 0;            ///< neutral (centroid) radius [m]
+  int elements = 0;             ///< straight elements around the circle (>= 3)
+  double first_node_angle = 0;  ///< [rad]
+  RingSection section;
+};
+
+/// Cowper's shear factors (J. Appl. Mech. 33 (1966) 335, Table 1).
+inline double cowper_circle(double nu) {
+  return 6 * (1 + nu) / (7 + 6 * nu);
+}
+inline double cowper_rectangle(double nu) {
+  return 10 * (1 + nu) / (12 + 11 * nu);
+}
+
+}  // namespace hygear
