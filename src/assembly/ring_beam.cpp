@@ -80,28 +80,104 @@ double ring_node_angle(const RingMesh& ring, int j) {
   return ring.first_node_angle + 2 * kPi * j / ring.elements;
 }
 
+namespace {
+
+// The element's chord frame and the node-to-local transformation [u_x, u_y, r_z] = T [w, u, psi].
+struct ElementFrame {
+  double ex, ey, nx, ny, length;
+  Mat6 T;
+};
+
+ElementFrame element_frame(const RingMesh& ring, int e) {
+  const double ta = ring_node_angle(ring, e), tb = ring_node_angle(ring, e + 1);
+  ElementFrame f;
+  const double cx = ring.radius * (std::cos(tb) - std::cos(ta));
+  const double cy = ring.radius * (std::sin(tb) - std::sin(ta));
+  f.length = std::hypot(cx, cy);
+  f.ex = cx / f.length, f.ey = cy / f.length, f.nx = -f.ey, f.ny = f.ex;  // axis, z x axis
+  f.T = Mat6::Zero();
+  const double th[2] = {ta, tb};
+  for (int k = 0; k < 2; ++k) {
+    const double rx = std::cos(th[k]), ry = std::sin(th[k]), tx = -ry, ty = rx;
+    f.T(3 * k, 3 * k) = rx * f.ex + ry * f.ey, f.T(3 * k, 3 * k + 1) = tx * f.ex + ty * f.ey;
+    f.T(3 * k + 1, 3 * k) = rx * f.nx + ry * f.ny,
+                       f.T(3 * k + 1, 3 * k + 1) = tx * f.nx + ty * f.ny;
+    f.T(3 * k + 2, 3 * k + 2) = 1;
+  }
+  return f;
+}
+
+}  // namespace
+
+RingPoint ring_point(const RingMesh& ring, double theta) {
+  const int N = ring.elements;
+  double t = (theta - ring.first_node_angle) / (2 * kPi) * N;  // in elements from node 0
+  t -= N * std::floor(t / N);
+  RingPoint p;
+  p.element = std::min(static_cast<int>(t), N - 1);
+  p.xi = t - p.element;
+  const int a = p.element, b = (p.element + 1) % N;
+  const int dofs[6] = {3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2};
+  std::copy(dofs, dofs + 6, p.dofs);
+  const ElementFrame f = element_frame(ring, p.element);
+  double v[4], psi[4];
+  const double phi = ring.section.shear
+                         ? 12 * ring.section.youngs_modulus * ring.section.inertia /
+                               (ring.section.shear_factor * ring.section.shear_modulus() *
+                                ring.section.area * f.length * f.length)
+                         : 0.0;
+  timoshenko_shape(p.xi, f.length, phi, v, psi);
+  // Local rows: u_x = (1 - xi) q0 + xi q3; u_y = v . (q1, q2, q4, q5); r_z = psi . (same).
+  Eigen::Matrix<double, 6, 1> ux = Eigen::Matrix<double, 6, 1>::Zero(), uy = ux, rz = ux;
+  ux(0) = 1 - p.xi, ux(3) = p.xi;
+  const int bend[4] = {1, 2, 4, 5};
+  for (int i = 0; i < 4; ++i) uy(bend[i]) = v[i], rz(bend[i]) = psi[i];
+  // The point's displacement d = u_x e_x + u_y n in the polar frame at theta.
+  const double rx = std::cos(theta), ry = std::sin(theta), tx = -ry, ty = rx;
+  const Eigen::Matrix<double, 6, 1> radial_local =
+      (f.ex * rx + f.ey * ry) * ux + (f.nx * rx + f.ny * ry) * uy;
+  const Eigen::Matrix<double, 6, 1> tangential_local =
+      (f.ex * tx + f.ey * ty) * ux + (f.nx * tx + f.ny * ty) * uy;
+  p.radial = f.T.transpose() * radial_local;
+  p.tangential = f.T.transpose() * tangential_local;
+  p.rotation = f.T.transpose() * rz;
+  return p;
+}
+
+double ring_bubble_compliance(const RingMesh& ring, const RingPoint& p, double radial,
+                              double tangential) {
+  const ElementFrame f = element_frame(ring, p.element);
+  const double theta = ring_node_angle(ring, p.element) + p.xi * 2 * kPi / ring.elements;
+  const double rx = std::cos(theta), ry = std::sin(theta);
+  const double dx = radial * rx - tangential * ry, dy = radial * ry + tangential * rx;
+  const double de = dx * f.ex + dy * f.ey, dn = dx * f.nx + dy * f.ny;
+  const RingSection& s = ring.section;
+  const double L = f.length, a = p.xi, b = 1 - p.xi;
+  double transverse = a * a * a * b * b * b * L * L * L / (3 * s.youngs_modulus * s.inertia);
+  if (s.shear) transverse += a * b * L / (s.shear_factor * s.shear_modulus() * s.area);
+  const double axial = a * b * L / (s.youngs_modulus * s.area);
+  return dn * dn * transverse + de * de * axial;
+}
+
+void add_ring_support(const RingMesh& ring, double theta, double k_radial, double k_tangential,
+                      SpMat& K) {
+  const RingPoint p = ring_point(ring, theta);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      K.coeffRef(p.dofs[i], p.dofs[j]) +=
+          k_radial * p.radial(i) * p.radial(j) + k_tangential * p.tangential(i) * p.tangential(j);
+}
+
 RingMatrices ring_matrices(const RingMesh& ring) {
   const int N = ring.elements;
   if (N < 3 || !(ring.radius > 0)) throw std::invalid_argument("ring_matrices: invalid ring");
-  const double L = 2 * ring.radius * std::sin(kPi / N);  // chord
-  const BeamElementMatrices loc = planar_timoshenko_element(ring.section, L);
+  const BeamElementMatrices loc =
+      planar_timoshenko_element(ring.section, element_frame(ring, 0).length);  // equal chords
   std::vector<Triplet> tk, tm;
   tk.reserve(static_cast<std::size_t>(36 * N)), tm.reserve(static_cast<std::size_t>(36 * N));
   for (int e = 0; e < N; ++e) {
     const int a = e, b = (e + 1) % N;
-    const double ta = ring_node_angle(ring, a), tb = ring_node_angle(ring, e + 1);
-    // Element axis (chord a -> b) and its normal z x axis.
-    const double cx = std::cos(tb) - std::cos(ta), cy = std::sin(tb) - std::sin(ta);
-    const double cn = std::hypot(cx, cy), ex = cx / cn, ey = cy / cn, nx = -ey, ny = ex;
-    // [ux, uy, rz]_local = T [w, u, psi]_node: w along e_r, u along e_t.
-    Mat6 T = Mat6::Zero();
-    const double th[2] = {ta, tb};
-    for (int k = 0; k < 2; ++k) {
-      const double rx = std::cos(th[k]), ry = std::sin(th[k]), tx = -ry, ty = rx;
-      T(3 * k, 3 * k) = rx * ex + ry * ey, T(3 * k, 3 * k + 1) = tx * ex + ty * ey;
-      T(3 * k + 1, 3 * k) = rx * nx + ry * ny, T(3 * k + 1, 3 * k + 1) = tx * nx + ty * ny;
-      T(3 * k + 2, 3 * k + 2) = 1;
-    }
+    const Mat6& T = element_frame(ring, e).T;
     const Mat6 Kg = T.transpose() * loc.K * T, Mg = T.transpose() * loc.M * T;
     const int dof[6] = {3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2};
     for (int i = 0; i < 6; ++i)

@@ -36,4 +36,32 @@ RingMatrices ring_matrices(const RingMesh& ring);
 /// Angle of node j [rad].
 double ring_node_angle(const RingMesh& ring, int j);
 
+/// The ring's motion at a point of its centre line: the element holding angle theta, its six
+/// DOFs, and the rows that give the point's radial and tangential displacement (along e_r and
+/// e_t at theta) and the section rotation from them, through the element's shape functions
+/// (axial linear, transverse and rotation interdependent). Shared by supports and, next, the
+/// moving ring-planet contact.
+struct RingPoint {
+  int element = -1;
+  double xi = 0;     ///< position along the element, 0 at its first node
+  int dofs[6] = {};  ///< global DOFs of the element's two nodes
+  Eigen::Matrix<double, 6, 1> radial, tangential, rotation;
+};
+RingPoint ring_point(const RingMesh& ring, double theta);
+
+/// What the nodal interpolation misses for a unit force between nodes, along the direction
+/// (radial, tangential) of the polar frame at the point [m/N]: the element is exact at its
+/// nodes for any interior load (its shape functions solve the homogeneous beam), and the
+/// deflection under the load adds the clamped-clamped beam's (doc/theory.md §14):
+///   c_b = (d.n)^2 [xi^3 (1 - xi)^3 L^3 / (3 E I) + xi (1 - xi) L / (kappa G A)]
+///       + (d.e)^2 xi (1 - xi) L / (E A).
+/// In series with a contact spring it removes the O(h) kink of a load moving along elements.
+double ring_bubble_compliance(const RingMesh& ring, const RingPoint& p, double radial,
+                              double tangential);
+
+/// A spring of stiffness k_radial and k_tangential [N/m] from the ring's centre line at theta
+/// to the ground: adds k g g^T for both rows to K (K of the ring, 3 N x 3 N).
+void add_ring_support(const RingMesh& ring, double theta, double k_radial, double k_tangential,
+                      SpMat& K);
+
 }  // namespace hygear

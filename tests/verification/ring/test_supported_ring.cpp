@@ -1,0 +1,138 @@
+// A ring on N equal supports (src/assembly/ring_beam.hpp: ring_point, add_ring_support):
+// dihedral symmetry splits a free-ring pair n exactly when 2 n = 0 (mod N) and leaves every
+// other pair degenerate (shared/notes/fe-ring.md; Wu & Parker 2008). The support rows come from
+// the element's shape functions, so supports between nodes are as good as supports on nodes.
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <vector>
+
+#include "assembly/ring_beam.hpp"
+#include "modal/generalized_eigen.hpp"
+#include "support/ring_theory.hpp"
+
+using namespace hygear;
+
+namespace {
+
+struct Mode {
+  double hz;
+  std::vector<double> share;  ///< fraction of the mode's (w, u) content in harmonic 0..12
+};
+
+std::vector<Mode> supported_modes(const RingMesh& r, int supports, double phase, int count) {
+  RingMatrices m = ring_matrices(r);
+  for (int j = 0; j < supports; ++j)
+    add_ring_support(r, phase + 2 * kPi * j / supports, 2e8, 5e7, m.K);
+  modal::EigenOptions o;
+  o.method = modal::EigenMethod::ShiftInvert;
+  o.count = count;
+  o.tolerance = 1e-13;
+  const modal::EigenResult e = modal::solve_generalized(m.K, m.M, o);
+  std::vector<Mode> modes;
+  for (int i = 0; i < count; ++i) {
+    Mode mode{std::sqrt(e.omega2(i)) / (2 * kPi), {}};
+    double total = 0;
+    for (int n = 0; n <= 12; ++n) {
+      std::complex<double> cw = 0, cu = 0;  // radial and tangential content of harmonic n
+      for (int j = 0; j < r.elements; ++j) {
+        const std::complex<double> z = std::polar(1.0, -n * ring_node_angle(r, j));
+        cw += e.modes(3 * j, i) * z, cu += e.modes(3 * j + 1, i) * z;
+      }
+      mode.share.push_back(std::norm(cw) + std::norm(cu));
+      total += mode.share.back();
+    }
+    for (double& x : mode.share) x /= total;
+    modes.push_back(mode);
+  }
+  return modes;
+}
+
+// The two lowest modes mostly made of harmonic n: the heirs of the free ring's flexural pair
+// (the extensional pair of the same n lies an order of magnitude higher).
+std::vector<double> pair_of(const std::vector<Mode>& modes, int n) {
+  std::vector<double> f;
+  for (const Mode& m : modes)  // ascending frequency
+    if (m.share[n] > 0.5 && f.size() < 2) f.push_back(m.hz);
+  REQUIRE(f.size() == 2);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("N equal supports split exactly the ring pairs with 2n = 0 mod N", "[ring]") {
+  struct Layout {
+    int supports, elements;
+    double phase;  ///< first support angle: on a node (0) or between nodes
+  };
+  for (const Layout& l : {Layout{3, 144, 0.0}, Layout{4, 144, 0.0}, Layout{5, 140, 0.0},
+                          Layout{6, 144, 0.0}, Layout{4, 144, 0.3 * 2 * kPi / 144}}) {
+    RingMesh r = test::nafems_ring(l.elements);
+    const std::vector<Mode> modes = supported_modes(r, l.supports, l.phase, 24);
+    for (int n = 2; n <= 6; ++n) {
+      INFO(l.supports << " supports, " << l.elements << " elements, phase " << l.phase
+                      << ", n = " << n);
+      const std::vector<double> f = pair_of(modes, n);
+      const double split = std::abs(f[1] - f[0]) / f[0];
+      if (2 * n % l.supports == 0)
+        CHECK(split > 1e-4);
+      else
+        CHECK(split < 1e-9);
+    }
+  }
+}
+
+namespace {
+
+// Compliance [m/N] of the supported ring for a unit force at theta along (radial, tangential),
+// with or without the element's bubble compliance.
+double path_compliance(const RingMesh& r, const SpMat& K, double theta, double radial,
+                       double tangential, bool bubble) {
+  const RingPoint p = ring_point(r, theta);
+  Vec g = Vec::Zero(K.rows());
+  for (int i = 0; i < 6; ++i) g(p.dofs[i]) += radial * p.radial(i) + tangential * p.tangential(i);
+  Eigen::SimplicialLDLT<SpMat> ldlt(K);
+  const double c = g.dot(ldlt.solve(g));
+  return bubble ? c + ring_bubble_compliance(r, p, radial, tangential) : c;
+}
+
+SpMat supported_stiffness(const RingMesh& r, int supports) {
+  RingMatrices m = ring_matrices(r);
+  for (int j = 0; j < supports; ++j) add_ring_support(r, 2 * kPi * j / supports, 2e9, 2e9, m.K);
+  return m.K;
+}
+
+}  // namespace
+
+TEST_CASE("a load between nodes: the bubble compliance removes most of the mid-element error",
+          "[ring]") {
+  // A ring-planet mesh spring (k_m = 1e9 N/m) in series with the ring at the contact, along a
+  // line of action 20 degrees from the tangent; 144 elements against 1152 at the same angles.
+  const double km = 1e9, radial = std::sin(20 * kPi / 180), tangential = std::cos(20 * kPi / 180);
+  const RingMesh coarse = test::nafems_ring(144), fine = test::nafems_ring(1152);
+  const SpMat Kc = supported_stiffness(coarse, 8), Kf = supported_stiffness(fine, 8);
+  const double h = 2 * kPi / 144;
+  double worst_with = 0, worst_without = 0, node_error = 0;
+  for (double xi = 0; xi <= 1.0001; xi += 0.125) {  // across one element, node to node
+    const double theta = 3 * h + xi * h;
+    const double ref = 1 / (1 / km + path_compliance(fine, Kf, theta, radial, tangential, true));
+    const double with = 1 / (1 / km + path_compliance(coarse, Kc, theta, radial, tangential, true));
+    const double without =
+        1 / (1 / km + path_compliance(coarse, Kc, theta, radial, tangential, false));
+    worst_with = std::max(worst_with, std::abs(with / ref - 1));
+    worst_without = std::max(worst_without, std::abs(without / ref - 1));
+    if (xi == 0) node_error = std::abs(with / ref - 1);
+  }
+  INFO("mesh-path stiffness error, 144 elements: with bubble " << worst_with << ", without "
+                                                               << worst_without);
+  // Without the bubble the stiffness is 0.42 % too high mid-element (the nodal interpolation
+  // misses the element's own compliance); with it the error is 0.09 % and of the other sign:
+  // what remains is the straight chords' geometry (their axis tilts by +-pi/N against the
+  // tangent across an element), not the interpolation. The 0.05 % needs curved
+  // elements (not yet).
+  CHECK(node_error <= 1e-4);
+  CHECK(worst_with <= 1e-3);
+  CHECK(worst_without > 4 * worst_with);
+}
