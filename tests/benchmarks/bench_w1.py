@@ -6,8 +6,10 @@ build (e.g. the commit before the fast core) whose answers are compared number b
 
 usage: bench_w1.py [--hygear build/bin/hygear] [--before OLD_HYGEAR] [--revolutions 10]
                    [--mesh h3-h4] [--repeat 1]
-Prints a table: run, steps, wall time of the process [s], time loop [s] (from the run's own
-progress line), us per step (loop / steps), ratio to the default (auto) run.
+--repeat R: R rounds, every configuration once per round (the older build in the first only),
+the fastest loop of each kept. Prints a table: run, steps, wall time of the process [s], time
+loop [s] (from the run's own progress line), us per step (loop / steps), ratio to the default
+(auto) run.
 """
 import argparse
 import json
@@ -50,7 +52,7 @@ def run(hygear, case, args, scratch, repeat):
         loop = float(m.group(1)) if m else float("nan")
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
-        if best is None or wall < best[0]:
+        if best is None or loop < best[1]:
             best = (wall, loop, summary)
     return best
 
@@ -84,17 +86,23 @@ def main():
         print(f"W1: {a.case}, {a.revolutions} carrier revolutions, dt = {dt:.6g} s "
               f"(20 steps per period of the 3rd harmonic of {a.mesh}, {w / 2 / math.pi:.2f} Hz)")
         print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f} at start")
-        rows = []
-        for strategy in ["auto", "dense", "refactor", "low-rank"]:
-            rows.append((f"this build, --strategy {strategy}",
-                         run(a.hygear, a.case, common + ["--strategy", strategy], scratch,
-                             a.repeat)))
-        rows.append(("this build, auto, no time series",
-                     run(a.hygear, a.case,
-                         common + ["--set", "analyses.transient.output_stride=1000000"],
-                         scratch, a.repeat)))
+        # Rounds: every configuration once per round, the best of the rounds kept, so that a
+        # slow spell of the machine does not fall on one configuration only.
+        configs = [(f"this build, --strategy {st}", a.hygear, common + ["--strategy", st])
+                   for st in ["auto", "dense", "refactor", "low-rank"]]
+        configs.append(("this build, auto, no time series", a.hygear,
+                        common + ["--set", "analyses.transient.output_stride=1000000"]))
         if a.before:
-            rows.append(("before (its default)", run(a.before, a.case, common, scratch, 1)))
+            configs.append(("before (its default)", a.before, common))
+        best = {}
+        for r in range(a.repeat):
+            for name, exe, args in configs:
+                if name.startswith("before") and r > 0:
+                    continue  # two minutes a run: once
+                res = run(exe, a.case, args, scratch, 1)
+                if name not in best or res[1] < best[name][1]:
+                    best[name] = res
+        rows = [(name, best[name]) for name, _, _ in configs]
         ref_loop = rows[0][1][1]
         print(f"{'run':38s} {'steps':>8s} {'wall [s]':>9s} {'loop [s]':>9s} {'us/step':>8s} "
               f"{'ratio':>7s}")
