@@ -5,7 +5,9 @@
 // DOFs joined to a long chain R at three DOFs (C), like an FE line hanging off one gear body.
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
+#include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "linsolve/low_rank_update.hpp"
@@ -107,6 +109,13 @@ void solve_both(const SpMat& J0, LowRankUpdate& update, const linsolve::SparseSo
   x_ref = Eigen::PartialPivLU<Mat>(J).solve(b);
 }
 
+std::unique_ptr<linsolve::SparseSolver> factored(const SpMat& J0, const std::string& backend) {
+  auto base = linsolve::make_solver(backend);
+  base->analyze_pattern(J0);
+  base->factorize(J0);
+  return base;
+}
+
 std::vector<int> gear_support() {
   std::vector<int> d(kGear);
   for (int i = 0; i < kGear; ++i) d[i] = i;
@@ -120,9 +129,7 @@ TEST_CASE("the compressed Z stores one column per coupled DOF and solves exactly
   const int n = 600;
   for (const bool nonsymmetric : {false, true}) {
     const SpMat J0 = base_matrix(n, true, nonsymmetric ? 0.2 : 0.0, 3);
-    auto base = linsolve::make_solver(nonsymmetric ? "umfpack" : "cholmod");
-    base->analyze_pattern(J0);
-    base->factorize(J0);
+    const auto base = factored(J0, nonsymmetric ? "umfpack" : "cholmod");
     LowRankUpdate update(n, gear_support());
     Vec x, x_ref;
     for (unsigned seed : {1u, 2u, 3u}) {
@@ -142,9 +149,7 @@ TEST_CASE("two solves per solve when the stored Z would be too large or too slow
           "[linsolve][low-rank]") {
   const int n = 600;
   const SpMat J0 = base_matrix(n, true, 0.0, 4);
-  auto base = linsolve::make_solver("cholmod");
-  base->analyze_pattern(J0);
-  base->factorize(J0);
+  const auto base = factored(J0, "cholmod");
   for (const auto& [solve_cost, max_stored] :
        std::vector<std::pair<double, double>>{{1e300, 0.0}, {10.0, 1e300}}) {
     LowRankUpdate update(n, gear_support(), solve_cost, max_stored);
@@ -159,9 +164,7 @@ TEST_CASE("a support that J0 does not couple to the rest stores no column of Z",
           "[linsolve][low-rank]") {
   const int n = 300;
   const SpMat J0 = base_matrix(n, false, 0.0, 6);
-  auto base = linsolve::make_solver("klu");
-  base->analyze_pattern(J0);
-  base->factorize(J0);
+  const auto base = factored(J0, "klu");
   LowRankUpdate update(n, gear_support());
   Vec x, x_ref;
   solve_both(J0, update, *base, false, 7, x, x_ref);
@@ -173,9 +176,7 @@ TEST_CASE("a support that J0 does not couple to the rest stores no column of Z",
 TEST_CASE("a support covering every DOF needs no Z at all", "[linsolve][low-rank]") {
   const int n = kGear;  // the gearbox alone: D is the whole model, R is empty
   const SpMat J0 = base_matrix(n, false, 0.0, 8);
-  auto base = linsolve::make_solver("cholmod");
-  base->analyze_pattern(J0);
-  base->factorize(J0);
+  const auto base = factored(J0, "cholmod");
   LowRankUpdate update(n, gear_support());
   Vec x, x_ref;
   solve_both(J0, update, *base, false, 9, x, x_ref);
