@@ -128,11 +128,20 @@ TEST_CASE("a load between nodes: the bubble compliance removes most of the mid-e
   INFO("mesh-path stiffness error, 144 elements: with bubble " << worst_with << ", without "
                                                                << worst_without);
   // Without the bubble the stiffness is 0.42 % too high mid-element (the nodal interpolation
-  // misses the element's own compliance); with it the error is 0.09 % and of the other sign:
-  // what remains is the straight chords' geometry (their axis tilts by +-pi/N against the
-  // tangent across an element), not the interpolation. The issue's 0.05 % needs curved
-  // elements (not yet).
+  // misses the element's own compliance); with it the error is 0.09 % and of the other sign,
+  // and second order: what remains is the straight chords' geometry (their axis tilts by
+  // +-pi/N against the tangent across an element), not the interpolation. The issue's 0.05 %
+  // at 144 elements needs curved elements (not yet; 288 straight ones give 0.023 %).
   CHECK(node_error <= 1e-4);
   CHECK(worst_with <= 1e-3);
   CHECK(worst_without > 4 * worst_with);
+  // ... and it is second order: mid-element of 288 elements (a quarter of a 144-element).
+  const RingMesh half = test::nafems_ring(288);
+  const SpMat Kh = supported_stiffness(half, 8);
+  const double theta = 3 * h + 0.25 * h;
+  const double ref = 1 / (1 / km + path_compliance(fine, Kf, theta, radial, tangential, true));
+  const double e288 =
+      std::abs(1 / (1 / km + path_compliance(half, Kh, theta, radial, tangential, true)) / ref - 1);
+  INFO("mid-element error at 288 elements " << e288);
+  CHECK(worst_with / e288 == Approx(4.0).margin(0.5));
 }
