@@ -114,6 +114,7 @@ RingPoint ring_point(const RingMesh& ring, double theta) {
   double t = (theta - ring.first_node_angle) / (2 * kPi) * N;  // in elements from node 0
   t -= N * std::floor(t / N);
   RingPoint p;
+  p.theta = theta;
   p.element = std::min(static_cast<int>(t), N - 1);
   p.xi = t - p.element;
   const int a = p.element, b = (p.element + 1) % N;
@@ -144,10 +145,17 @@ RingPoint ring_point(const RingMesh& ring, double theta) {
   return p;
 }
 
+Eigen::Matrix<double, 6, 1> ring_contact_row(const RingMesh& ring, const RingPoint& p,
+                                             double contact_radius, double nx, double ny) {
+  const double rx = std::cos(p.theta), ry = std::sin(p.theta);
+  const double n_r = nx * rx + ny * ry, n_t = -nx * ry + ny * rx;
+  return n_r * p.radial + n_t * (p.tangential + (contact_radius - ring.radius) * p.rotation);
+}
+
 double ring_bubble_compliance(const RingMesh& ring, const RingPoint& p, double radial,
                               double tangential) {
   const ElementFrame f = element_frame(ring, p.element);
-  const double theta = ring_node_angle(ring, p.element) + p.xi * 2 * kPi / ring.elements;
+  const double theta = p.theta;
   const double rx = std::cos(theta), ry = std::sin(theta);
   const double dx = radial * rx - tangential * ry, dy = radial * ry + tangential * rx;
   const double de = dx * f.ex + dy * f.ey, dn = dx * f.nx + dy * f.ny;

@@ -42,12 +42,21 @@ double ring_node_angle(const RingMesh& ring, int j);
 /// (axial linear, transverse and rotation interdependent). Shared by supports and, next, the
 /// moving ring-planet contact.
 struct RingPoint {
+  double theta = 0;  ///< the point's angle [rad]
   int element = -1;
   double xi = 0;     ///< position along the element, 0 at its first node
   int dofs[6] = {};  ///< global DOFs of the element's two nodes
   Eigen::Matrix<double, 6, 1> radial, tangential, rotation;
 };
 RingPoint ring_point(const RingMesh& ring, double theta);
+
+/// The in-plane motion along (nx, ny) (fixed frame) of the material point at radius
+/// contact_radius on the ray of p (a tooth flank point carried by the rim section, rigid in its
+/// plane): d = d_centre + psi (r_P - R) e_t, so for n = -sin(a) e_r + cos(a) e_t the row is
+/// -sin(a) N_w + cos(a) [N_u + (r_P - R) N_psi] (shared/notes/fe-ring.md). The ring side of a
+/// ring-planet mesh's g (with the mesh's sign for its second body).
+Eigen::Matrix<double, 6, 1> ring_contact_row(const RingMesh& ring, const RingPoint& p,
+                                             double contact_radius, double nx, double ny);
 
 /// What the nodal interpolation misses for a unit force between nodes, along the direction
 /// (radial, tangential) of the polar frame at the point [m/N]: the element is exact at its

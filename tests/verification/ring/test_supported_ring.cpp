@@ -145,3 +145,40 @@ TEST_CASE("a load between nodes: the bubble compliance removes most of the mid-e
   INFO("mid-element error at 288 elements " << e288);
   CHECK(worst_with / e288 == Approx(4.0).margin(0.5));
 }
+
+TEST_CASE("the ring's contact row reduces to the rigid ring's point motion", "[ring]") {
+  // A ring moving rigidly (translation x, y, rotation about its axis) moves a flank point at
+  // radius r_P as the rigid-ring mesh coupling assumes: n . (t + theta_z z x r_P e_r).
+  const RingMesh r = test::nafems_ring(144);
+  const int n = r.elements;
+  const double rp = 1.08;  // the flank radius, outside the neutral radius (internal teeth: in)
+  for (const double rp_case : {rp, 0.93})
+    for (const double xi : {0.0, 0.5, 0.37}) {
+      const double theta = ring_node_angle(r, 17) + xi * 2 * kPi / n;
+      const RingPoint p = ring_point(r, theta);
+      const double a = 21 * kPi / 180;  // line of action: -sin a e_r + cos a e_t
+      const double nx = -std::sin(a) * std::cos(theta) - std::cos(a) * std::sin(theta);
+      const double ny = -std::sin(a) * std::sin(theta) + std::cos(a) * std::cos(theta);
+      const Eigen::Matrix<double, 6, 1> row = ring_contact_row(r, p, rp_case, nx, ny);
+      for (int motion = 0; motion < 3; ++motion) {
+        Eigen::Matrix<double, 6, 1> q;
+        for (int k = 0; k < 6; ++k) {
+          const int node = p.dofs[k] / 3, local = p.dofs[k] % 3;
+          const double t = ring_node_angle(r, node);
+          const double w[3] = {std::cos(t), std::sin(t), 0.0};        // x, y, rotation
+          const double u[3] = {-std::sin(t), std::cos(t), r.radius};  // tangential
+          const double psi[3] = {0.0, 0.0, 1.0};
+          q(k) = local == 0 ? w[motion] : local == 1 ? u[motion] : psi[motion];
+        }
+        // The rigid body's point motion along n.
+        const double dx = motion == 0 ? 1.0 : motion == 2 ? -rp_case * std::sin(theta) : 0.0;
+        const double dy = motion == 1 ? 1.0 : motion == 2 ? rp_case * std::cos(theta) : 0.0;
+        const double expected = nx * dx + ny * dy;
+        INFO("r_P " << rp_case << ", xi " << xi << ", motion " << motion);
+        // Translations are exact everywhere (the shape functions reproduce them), the rotation
+        // at the nodes; mid-element the chord's point is off the arc.
+        const double tol = motion < 2 || xi == 0.0 ? 1e-12 : 2 * std::pow(kPi / n, 2);
+        CHECK(row.dot(q) == Approx(expected).margin(tol));
+      }
+    }
+}
