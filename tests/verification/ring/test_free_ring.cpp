@@ -35,8 +35,10 @@ void harmonic_matrices(const RingMesh& r, int n, Mat& K, Mat& M) {
 // FE frequencies [Hz] of the free ring, ascending (3 rigid-body modes first).
 std::vector<double> fe_frequencies(const RingMesh& r, int count) {
   const RingMatrices m = ring_matrices(r);
-  modal::EigenOptions o;
-  o.method = modal::EigenMethod::Dense;
+  modal::EigenOptions o;  // the lowest modes only (shift-invert Lanczos, sparse factor)
+  o.method = modal::EigenMethod::ShiftInvert;
+  o.count = count;
+  o.tolerance = 1e-13;
   const modal::EigenResult e = modal::solve_generalized(m.K, m.M, o);
   std::vector<double> f;
   for (int i = 0; i < count; ++i) f.push_back(std::sqrt(e.omega2(i)) / (2 * kPi));
