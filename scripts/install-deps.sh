@@ -18,6 +18,7 @@ packages=(
   clang libclang-rt-14-dev   # libFuzzer harness of the case reader (scripts/fuzz.sh)
   python3 python3-numpy python3-matplotlib   # postprocess/ figures
   python3-scipy          # tests/benchmarks/scipy_peer.py (HyGear against solve_ivp)
+  python3-gmsh           # meshes/make_ring_mesh.py (solid ring meshes; tested)
 )
 if [[ "${HYGEAR_WITH_PETSC:-0}" == "1" ]]; then
   packages+=(petsc-dev)

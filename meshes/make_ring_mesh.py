@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""Generate a toothed ring gear (internal involute teeth) as a gmsh MSH 4.1 ASCII mesh, 2-D plane
+stress (quadrangles in the x-y plane) or 3-D (hexahedra, the 2-D mesh extruded over the face
+width), with the physical groups HyGear's reader expects (src/io/gmsh_reader.hpp):
+
+  rim       the material (2-D: surface; 3-D: volume)
+  flanks    the tooth flanks (2-D: curves; 3-D: surfaces)
+  outer     the outer surface of the rim
+  supports  arcs (3-D: strips) of the outer surface centred at the support angles
+
+Geometry (SI units, ISO 21771 for an unshifted internal gear): pitch radius r = m z / 2, base
+radius r_b = r cos(alpha), tip (inner) radius r - m, root (outer) radius r + 1.25 m, outer radius
+r + 1.25 m + rim; the tooth space at radius rho is shaped like an external tooth, half-angle
+pi / (2 z) + inv(alpha) - inv(alpha_rho), cos(alpha_rho) = r_b / rho (radial below r_b).
+
+usage: make_ring_mesh.py --teeth 99 --module 0.01 --rim 0.03 [--pressure-angle 20]
+         [--face-width 0.2] [--supports 6 --support-width-deg 4] [--size 0.005] [--dim 2|3]
+         [--layers 4] -o ring.msh
+Requires Debian's python3-gmsh (API 4.8; physical names via setPhysicalName).
+"""
+import argparse
+import math
+import sys
+
+import gmsh
+
+
+def involute(a):
+    return math.tan(a) - a
+
+
+def space_half_angle(rho, r, rb, alpha, z):
+    """Half-angle of the tooth space (an external tooth's shape) at radius rho."""
+    inv_rho = involute(math.acos(min(1.0, rb / rho))) if rho > rb else 0.0
+    return math.pi / (2 * z) + involute(alpha) - inv_rho
+
+
+def build(a):
+    z, m, alpha = a.teeth, a.module, math.radians(a.pressure_angle)
+    r = m * z / 2
+    rb, ra, rf = r * math.cos(alpha), r - m, r + 1.25 * m
+    ro = rf + a.rim
+    if ra <= 0 or a.rim <= 0:
+        sys.exit("make_ring_mesh: the teeth and the rim need positive radii")
+    g = gmsh.model.geo
+    centre = g.addPoint(0, 0, 0, a.size)
+    n_flank = 6  # points per flank
+    flanks, loop = [], []
+    first_point = None
+    prev_end = None
+    for k in range(z):
+        phi = 2 * math.pi * k / z  # centre of tooth space k
+        # Flank points from the tip circle (inner) to the root circle (outer), both sides.
+        radii = [ra + (rf - ra) * i / (n_flank - 1) for i in range(n_flank)]
+        left = [g.addPoint(rho * math.cos(phi + space_half_angle(rho, r, rb, alpha, z)),
+                           rho * math.sin(phi + space_half_angle(rho, r, rb, alpha, z)), 0,
+                           a.size) for rho in radii]
+        right = [g.addPoint(rho * math.cos(phi - space_half_angle(rho, r, rb, alpha, z)),
+                            rho * math.sin(phi - space_half_angle(rho, r, rb, alpha, z)), 0,
+                            a.size) for rho in radii]
+        # Going counter-clockwise around the inner boundary: right flank outward, root arc of
+        # the space, left flank inward, then the tip arc to the next space's right flank.
+        if prev_end is not None:
+            loop.append(g.addCircleArc(prev_end, centre, right[0]))
+        else:
+            first_point = right[0]
+        f1 = g.addSpline(right)
+        root = g.addCircleArc(right[-1], centre, left[-1])
+        f2 = g.addSpline(list(reversed(left)))
+        loop += [f1, root, f2]
+        flanks += [f1, f2]
+        prev_end = left[0]
+    loop.append(g.addCircleArc(prev_end, centre, first_point))
+    # Outer circle, split at the support arcs.
+    marks = []
+    supports = []
+    if a.supports > 0:
+        half = math.radians(a.support_width_deg) / 2
+        for j in range(a.supports):
+            c = 2 * math.pi * j / a.supports + math.radians(a.first_support_deg)
+            marks += [(c - half, True), (c + half, False)]
+    else:
+        marks = [(0.0, False), (2 * math.pi / 3, False), (4 * math.pi / 3, False)]
+    marks.sort(key=lambda t: t[0] % (2 * math.pi))
+    pts = [g.addPoint(ro * math.cos(t), ro * math.sin(t), 0, a.size) for t, _ in marks]
+    outer = []
+    for i, (t, starts_support) in enumerate(marks):
+        arc = g.addCircleArc(pts[i], centre, pts[(i + 1) % len(pts)])
+        outer.append(arc)
+        if starts_support:
+            supports.append(arc)
+    inner_loop = g.addCurveLoop(loop)
+    outer_loop = g.addCurveLoop(outer)
+    surface = g.addPlaneSurface([outer_loop, inner_loop])
+    g.synchronize()
+    gmsh.option.setNumber("Mesh.RecombineAll", 1)
+    gmsh.option.setNumber("Mesh.SubdivisionAlgorithm", 1)  # quadrangles only
+    if a.dim == 3:
+        out = g.extrude([(2, surface)], 0, 0, a.face_width, numElements=[a.layers],
+                        recombine=True)
+        g.synchronize()
+        volume = [t for d, t in out if d == 3]
+        boundary = outer + loop  # the laterals follow the surface's boundary curves
+        laterals = [t for d, t in out if d == 2][1:]  # out[0] is the top surface
+        lateral_of = dict(zip([abs(c) for c in boundary], laterals))
+        groups = {"rim": (3, volume), "flanks": (2, [lateral_of[c] for c in flanks]),
+                  "outer": (2, [lateral_of[c] for c in outer]),
+                  "supports": (2, [lateral_of[c] for c in supports])}
+    else:
+        groups = {"rim": (2, [surface]), "flanks": (1, flanks), "outer": (1, outer),
+                  "supports": (1, supports)}
+    for name, (dim, tags) in groups.items():
+        if tags:
+            tag = gmsh.model.addPhysicalGroup(dim, tags)
+            gmsh.model.setPhysicalName(dim, tag, name)
+    gmsh.model.mesh.generate(a.dim)
+    gmsh.option.setNumber("Mesh.MshFileVersion", 4.1)
+    gmsh.option.setNumber("Mesh.Binary", 0)
+    gmsh.option.setNumber("Mesh.SaveAll", 0)  # only the physical groups' elements
+    gmsh.write(a.output)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--teeth", type=int, required=True)
+    ap.add_argument("--module", type=float, required=True, help="[m]")
+    ap.add_argument("--rim", type=float, required=True, help="rim below the tooth root [m]")
+    ap.add_argument("--pressure-angle", type=float, default=20.0, help="[deg]")
+    ap.add_argument("--face-width", type=float, default=0.1, help="3-D extrusion [m]")
+    ap.add_argument("--supports", type=int, default=0)
+    ap.add_argument("--support-width-deg", type=float, default=4.0)
+    ap.add_argument("--first-support-deg", type=float, default=0.0)
+    ap.add_argument("--size", type=float, default=None, help="element size [m] (default m/2)")
+    ap.add_argument("--dim", type=int, choices=[2, 3], default=2)
+    ap.add_argument("--layers", type=int, default=4, help="3-D: elements over the face width")
+    ap.add_argument("-o", "--output", required=True)
+    a = ap.parse_args()
+    if a.size is None:
+        a.size = a.module / 2
+    gmsh.initialize()
+    gmsh.option.setNumber("General.Terminal", 0)
+    try:
+        build(a)
+    finally:
+        gmsh.finalize()
+
+
+if __name__ == "__main__":
+    main()

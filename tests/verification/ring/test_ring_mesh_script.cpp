@@ -1,0 +1,97 @@
+// meshes/make_ring_mesh.py (Debian's python3-gmsh) generates 2-D and 3-D toothed rings that
+// the gmsh reader accepts with the groups a flexible ring needs: all cells quadrangles
+// (hexahedra), none inverted (the reader refuses those), the rim's area and volume those of the
+// geometry, the supports on the outer radius.
+#include <unistd.h>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "io/gmsh_reader.hpp"
+
+using namespace hygear;
+
+namespace {
+
+struct TempFolder {
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("hygear-ringmesh-" + std::to_string(::getpid()));
+  TempFolder() { std::filesystem::create_directories(path); }
+  ~TempFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+SolidMesh generate(const TempFolder& dir, int dim) {
+  const std::string out = (dir.path / ("ring" + std::to_string(dim) + ".msh")).string();
+  const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
+                          "/meshes/make_ring_mesh.py --teeth 30 --module 0.01 --rim 0.02 "
+                          "--supports 4 --face-width 0.05 --layers 2 --dim " +
+                          std::to_string(dim) + " -o " + out + " > /dev/null";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  io::GmshRequirements req;
+  req.dimension = dim;
+  req.groups = {{"rim", dim}, {"flanks", dim - 1}, {"outer", dim - 1}, {"supports", dim - 1}};
+  return io::read_gmsh(out, req);
+}
+
+// Area of a quadrangle in the x-y plane (shoelace).
+double quad_area(const SolidMesh& m, const MeshCell& c) {
+  double a = 0;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3& p = m.nodes[static_cast<std::size_t>(c.nodes[static_cast<std::size_t>(i)])];
+    const Vec3& q =
+        m.nodes[static_cast<std::size_t>(c.nodes[static_cast<std::size_t>((i + 1) % 4)])];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+// Volume of a hexahedron (gmsh node order) as six tetrahedra around the diagonal 0-6.
+double hex_volume(const SolidMesh& m, const MeshCell& c) {
+  auto p = [&](int k) {
+    return m.nodes[static_cast<std::size_t>(c.nodes[static_cast<std::size_t>(k)])];
+  };
+  static const int tets[6][2] = {{1, 2}, {2, 3}, {3, 7}, {7, 4}, {4, 5}, {5, 1}};
+  double v = 0;
+  for (const auto& t : tets)
+    v += std::abs((p(t[0]) - p(0)).cross(p(t[1]) - p(0)).dot(p(6) - p(0))) / 6;
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("the ring mesh script makes meshes the reader accepts", "[ring][gmsh]") {
+  TempFolder dir;
+  const double r = 0.15, ra = r - 0.01, rf = r + 0.0125, ro = rf + 0.02;
+  // Material: the rim annulus plus the teeth, about half of the tooth annulus.
+  const double rim_area = kPi * (ro * ro - rf * rf), teeth_band = kPi * (rf * rf - ra * ra);
+  const SolidMesh plane = generate(dir, 2);
+  double area = 0;
+  for (int c : plane.group("rim")->cells) {
+    REQUIRE(plane.cells[static_cast<std::size_t>(c)].type == CellType::Quad4);
+    area += quad_area(plane, plane.cells[static_cast<std::size_t>(c)]);
+  }
+  CHECK(area > rim_area + 0.35 * teeth_band);
+  CHECK(area < rim_area + 0.65 * teeth_band);
+  for (int c : plane.group("supports")->cells)
+    for (int n : plane.cells[static_cast<std::size_t>(c)].nodes)
+      CHECK(plane.nodes[static_cast<std::size_t>(n)].head<2>().norm() == Approx(ro).epsilon(1e-6));
+  CHECK(plane.group("flanks")->cells.size() >= 60);  // two flanks per tooth at least
+
+  const SolidMesh solid = generate(dir, 3);
+  double volume = 0;
+  for (int c : solid.group("rim")->cells) {
+    const MeshCell& cell = solid.cells[static_cast<std::size_t>(c)];
+    REQUIRE(cell.type == CellType::Hex8);
+    volume += hex_volume(solid, cell);
+  }
+  CHECK(volume == Approx(area * 0.05).epsilon(0.01));  // the face width
+  for (int c : solid.group("supports")->cells)
+    for (int n : solid.cells[static_cast<std::size_t>(c)].nodes)
+      CHECK(solid.nodes[static_cast<std::size_t>(n)].head<2>().norm() == Approx(ro).epsilon(1e-6));
+}
