@@ -13,6 +13,9 @@ radius r_b = r cos(alpha), tip (inner) radius r - m, root (outer) radius r + 1.2
 r + 1.25 m + rim; the tooth space at radius rho is shaped like an external tooth, half-angle
 pi / (2 z) + inv(alpha) - inv(alpha_rho), cos(alpha_rho) = r_b / rho (radial below r_b).
 
+A plain annulus (no teeth; groups rim, inner, outer, supports) for verification:
+  make_ring_mesh.py --annulus MEAN_RADIUS RADIAL_THICKNESS [options] -o ring.msh
+
 usage: make_ring_mesh.py --teeth 99 --module 0.01 --rim 0.03 [--pressure-angle 20]
          [--face-width 0.2] [--supports 6 --support-width-deg 4] [--size 0.005] [--dim 2|3]
          [--layers 4] -o ring.msh
@@ -35,7 +38,33 @@ def space_half_angle(rho, r, rb, alpha, z):
     return math.pi / (2 * z) + involute(alpha) - inv_rho
 
 
+def circle_arcs(g, centre, radius, intervals, size):
+    """A circle as arcs (each under 180 degrees, as gmsh needs), split at 0, 120 and 240 degrees
+    and at the ends of the support intervals [(start, end)] [rad]: (arcs, arcs in a support)."""
+    two_pi = 2 * math.pi
+    cuts = sorted({round(t % two_pi, 12) for iv in intervals for t in iv} |
+                  {0.0, two_pi / 3, 2 * two_pi / 3})
+    pts = [g.addPoint(radius * math.cos(t), radius * math.sin(t), 0, size) for t in cuts]
+    arcs, supports = [], []
+    for i, t in enumerate(cuts):
+        end = cuts[i + 1] if i + 1 < len(cuts) else cuts[0] + two_pi
+        arcs.append(g.addCircleArc(pts[i], centre, pts[(i + 1) % len(pts)]))
+        mid = 0.5 * (t + end)
+        if any(((mid - s0) % two_pi) < ((s1 - s0) % two_pi) for s0, s1 in intervals):
+            supports.append(arcs[-1])
+    return arcs, supports
+
+
+def support_intervals(a):
+    half = math.radians(a.support_width_deg) / 2
+    return [(2 * math.pi * j / a.supports + math.radians(a.first_support_deg) - half,
+             2 * math.pi * j / a.supports + math.radians(a.first_support_deg) + half)
+            for j in range(max(a.supports, 0))]
+
+
 def build(a):
+    if a.annulus:
+        return build_annulus(a)
     z, m, alpha = a.teeth, a.module, math.radians(a.pressure_angle)
     r = m * z / 2
     rb, ra, rf = r * math.cos(alpha), r - m, r + 1.25 * m
@@ -72,43 +101,47 @@ def build(a):
         prev_end = left[0]
     loop.append(g.addCircleArc(prev_end, centre, first_point))
     # Outer circle, split at the support arcs.
-    marks = []
-    supports = []
-    if a.supports > 0:
-        half = math.radians(a.support_width_deg) / 2
-        for j in range(a.supports):
-            c = 2 * math.pi * j / a.supports + math.radians(a.first_support_deg)
-            marks += [(c - half, True), (c + half, False)]
-    else:
-        marks = [(0.0, False), (2 * math.pi / 3, False), (4 * math.pi / 3, False)]
-    marks.sort(key=lambda t: t[0] % (2 * math.pi))
-    pts = [g.addPoint(ro * math.cos(t), ro * math.sin(t), 0, a.size) for t, _ in marks]
-    outer = []
-    for i, (t, starts_support) in enumerate(marks):
-        arc = g.addCircleArc(pts[i], centre, pts[(i + 1) % len(pts)])
-        outer.append(arc)
-        if starts_support:
-            supports.append(arc)
+    outer, supports = circle_arcs(g, centre, ro, support_intervals(a), a.size)
     inner_loop = g.addCurveLoop(loop)
     outer_loop = g.addCurveLoop(outer)
     surface = g.addPlaneSurface([outer_loop, inner_loop])
+    finish(a, surface, {"flanks": flanks, "outer": outer, "supports": supports},
+           outer + loop)
+
+
+def build_annulus(a):
+    mean, thickness = a.annulus
+    if not 0 < thickness < 2 * mean:
+        sys.exit("make_ring_mesh: --annulus needs 0 < thickness < 2 * radius")
+    g = gmsh.model.geo
+    centre = g.addPoint(0, 0, 0, a.size)
+    outer, supports = circle_arcs(g, centre, mean + thickness / 2, support_intervals(a), a.size)
+    inner, _ = circle_arcs(g, centre, mean - thickness / 2, [], a.size)
+    surface = g.addPlaneSurface([g.addCurveLoop(outer), g.addCurveLoop(inner)])
+    finish(a, surface, {"inner": inner, "outer": outer, "supports": supports}, outer + inner)
+
+
+def finish(a, surface, boundary_groups, boundary):
+    """Mesh (quadrangles; 3-D: extruded hexahedra), name the groups, write MSH 4.1 ASCII.
+    boundary: the surface's boundary curves in the order of its curve loops."""
+    g = gmsh.model.geo
     g.synchronize()
     gmsh.option.setNumber("Mesh.RecombineAll", 1)
     gmsh.option.setNumber("Mesh.SubdivisionAlgorithm", 1)  # quadrangles only
+    groups = {}
     if a.dim == 3:
         out = g.extrude([(2, surface)], 0, 0, a.face_width, numElements=[a.layers],
                         recombine=True)
         g.synchronize()
-        volume = [t for d, t in out if d == 3]
-        boundary = outer + loop  # the laterals follow the surface's boundary curves
         laterals = [t for d, t in out if d == 2][1:]  # out[0] is the top surface
         lateral_of = dict(zip([abs(c) for c in boundary], laterals))
-        groups = {"rim": (3, volume), "flanks": (2, [lateral_of[c] for c in flanks]),
-                  "outer": (2, [lateral_of[c] for c in outer]),
-                  "supports": (2, [lateral_of[c] for c in supports])}
+        groups["rim"] = (3, [t for d, t in out if d == 3])
+        for name, curves in boundary_groups.items():
+            groups[name] = (2, [lateral_of[abs(c)] for c in curves])
     else:
-        groups = {"rim": (2, [surface]), "flanks": (1, flanks), "outer": (1, outer),
-                  "supports": (1, supports)}
+        groups["rim"] = (2, [surface])
+        for name, curves in boundary_groups.items():
+            groups[name] = (1, curves)
     for name, (dim, tags) in groups.items():
         if tags:
             tag = gmsh.model.addPhysicalGroup(dim, tags)
@@ -122,9 +155,11 @@ def build(a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--teeth", type=int, required=True)
-    ap.add_argument("--module", type=float, required=True, help="[m]")
-    ap.add_argument("--rim", type=float, required=True, help="rim below the tooth root [m]")
+    ap.add_argument("--teeth", type=int)
+    ap.add_argument("--module", type=float, help="[m]")
+    ap.add_argument("--rim", type=float, help="rim below the tooth root [m]")
+    ap.add_argument("--annulus", type=float, nargs=2, metavar=("RADIUS", "THICKNESS"),
+                    help="a plain annulus instead of a toothed ring [m]")
     ap.add_argument("--pressure-angle", type=float, default=20.0, help="[deg]")
     ap.add_argument("--face-width", type=float, default=0.1, help="3-D extrusion [m]")
     ap.add_argument("--supports", type=int, default=0)
@@ -135,8 +170,10 @@ def main():
     ap.add_argument("--layers", type=int, default=4, help="3-D: elements over the face width")
     ap.add_argument("-o", "--output", required=True)
     a = ap.parse_args()
+    if not a.annulus and None in (a.teeth, a.module, a.rim):
+        ap.error("--teeth, --module and --rim are required (or --annulus RADIUS THICKNESS)")
     if a.size is None:
-        a.size = a.module / 2
+        a.size = a.module / 2 if a.module else a.annulus[1] / 4
     gmsh.initialize()
     gmsh.option.setNumber("General.Terminal", 0)
     try:
