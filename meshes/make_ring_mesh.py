@@ -19,6 +19,8 @@ A plain annulus (no teeth; groups rim, inner, outer, supports) for verification:
 usage: make_ring_mesh.py --teeth 99 --module 0.01 --rim 0.03 [--pressure-angle 20]
          [--face-width 0.2] [--supports 6 --support-width-deg 4] [--size 0.005] [--dim 2|3]
          [--layers 4] -o ring.msh
+The meshes are subdivided once (all quadrangles / hexahedra): elements are about size / 2 and
+there are 2 x layers of them over the face width.
 Requires Debian's python3-gmsh (API 4.8; physical names via setPhysicalName).
 """
 import argparse
@@ -126,8 +128,13 @@ def finish(a, surface, boundary_groups, boundary):
     boundary: the surface's boundary curves in the order of its curve loops."""
     g = gmsh.model.geo
     g.synchronize()
+    # Quadrangles only (2-D), hexahedra only (3-D): recombine, then subdivide (each quadrangle
+    # into four, each hexahedron into eight, each prism a leftover triangle made into three
+    # hexahedra), so the element size and the layer count are halved. (Debian's gmsh 4.8.4
+    # crashes with the Frontal-Delaunay-for-quads algorithm 8 here; the full-quad blossom
+    # recombination leaves badly shaped quadrangles.)
     gmsh.option.setNumber("Mesh.RecombineAll", 1)
-    gmsh.option.setNumber("Mesh.SubdivisionAlgorithm", 1)  # quadrangles only
+    gmsh.option.setNumber("Mesh.SubdivisionAlgorithm", 2 if a.dim == 3 else 1)
     groups = {}
     if a.dim == 3:
         out = g.extrude([(2, surface)], 0, 0, a.face_width, numElements=[a.layers],

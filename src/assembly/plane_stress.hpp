@@ -30,7 +30,7 @@ QuadMatrices plane_stress_quad(const Eigen::Matrix<double, 4, 2>& x,
                                const PlaneStressMaterial& material);
 
 struct SolidMatrices {
-  SpMat K, M;  ///< 2 nodes x 2: node i's DOFs 2 i (x), 2 i + 1 (y)
+  SpMat K, M;  ///< d DOFs per node: node i's are d i + (0: x, 1: y, 2: z); d = 2 here
 };
 
 /// K and M of the given cells of a 2-D mesh (4-node quadrangles; others are refused with
