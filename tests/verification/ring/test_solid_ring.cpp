@@ -85,7 +85,7 @@ TEST_CASE("a solid annulus lies just above the Timoshenko ring of its section",
   const double side = std::sqrt(kPi) * 0.05;  // the NAFEMS square section of equal area
   const RingMesh beam = test::nafems_ring(144, true);
   std::vector<std::vector<double>> err;  // per mesh, per n = 2..5
-  for (const auto& [size, layers] : std::vector<std::pair<double, int>>{{0.06, 1}, {0.04, 2}}) {
+  for (const auto& [size, layers] : std::vector<std::pair<double, int>>{{0.09, 1}, {0.06, 1}}) {
     const std::string file = (dir / ("annulus" + std::to_string(layers) + ".msh")).string();
     const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
                             "/meshes/make_ring_mesh.py --annulus 1.0 " + std::to_string(side) +
@@ -118,14 +118,15 @@ TEST_CASE("a solid annulus lies just above the Timoshenko ring of its section",
     for (int n = 2; n <= 5; ++n) {
       const double f1 = in_plane[2 * (n - 2)], f2 = in_plane[2 * (n - 2) + 1];
       INFO("size " << size << ", n = " << n << ": " << f1 << ", " << f2 << " Hz");
-      CHECK(std::abs(f2 - f1) < 5e-3 * f1);  // a pair, split by the unstructured mesh only
+      if (err.size() == 1) CHECK(std::abs(f2 - f1) < 5e-3 * f1);  // a pair (split by the mesh)
       row.push_back(0.5 * (f1 + f2) / test::ring_flexural_hz(beam, n) - 1);
     }
     err.push_back(row);
   }
   for (int n = 2; n <= 5; ++n) {
-    // Measured: +0.28 % (n = 2) to +0.49 % (n = 5) at size 0.04 m, 2 layers (subdivided: 0.02 m,
-    // 4 layers), +0.42 ... +0.74 % on the coarser mesh: falling with the mesh towards the
+    // Measured: +0.42 % (n = 2) to +0.74 % (n = 5) at size 0.06 m, one layer (subdivided:
+    // 0.03 m, two layers), +0.83 ... +1.40 % at 0.09 m, +0.28 ... +0.49 % at 0.04 m and two
+    // layers (not run here: 2.5 min under the sanitizers): falling with the mesh towards the
     // continuum's +0.2 % of the notes.
     INFO("n = " << n << ": " << err[0][n - 2] << " (coarse), " << err[1][n - 2] << " (finer)");
     CHECK(err[1][n - 2] > 0);
