@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 namespace hygear {
 
@@ -87,33 +86,9 @@ QuadMatrices plane_stress_quad(const Eigen::Matrix<double, 4, 2>& x, const Plane
 
 SolidMatrices plane_stress_matrices(const SolidMesh& mesh, const std::vector<int>& cells,
                                     const PlaneStressMaterial& material) {
-  std::vector<Triplet> tk, tm;
-  for (const int c : cells) {
-    const MeshCell& cell = mesh.cells.at(static_cast<std::size_t>(c));
-    if (cell.type != CellType::Quad4)
-      throw std::invalid_argument("plane_stress_matrices: element " + std::to_string(cell.tag) +
-                                  " is a " + cell_name(cell.type) +
-                                  "; only 4-node quadrangles are implemented");
-    Eigen::Matrix<double, 4, 2> x;
-    for (int i = 0; i < 4; ++i)
-      x.row(i) = mesh.nodes[static_cast<std::size_t>(cell.nodes[static_cast<std::size_t>(i)])]
-                     .head<2>()
-                     .transpose();
-    const QuadMatrices q = plane_stress_quad(x, material);
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 8; ++j) {
-        const int a = 2 * cell.nodes[static_cast<std::size_t>(i / 2)] + i % 2;
-        const int b = 2 * cell.nodes[static_cast<std::size_t>(j / 2)] + j % 2;
-        tk.emplace_back(a, b, q.K(i, j));
-        tm.emplace_back(a, b, q.M(i, j));
-      }
-  }
-  const int n = 2 * static_cast<int>(mesh.nodes.size());
-  SolidMatrices s;
-  s.K.resize(n, n), s.M.resize(n, n);
-  s.K.setFromTriplets(tk.begin(), tk.end());
-  s.M.setFromTriplets(tm.begin(), tm.end());
-  return s;
+  return assemble_cells<2, 4>(
+      mesh, cells, CellType::Quad4,
+      [&](const Eigen::Matrix<double, 4, 2>& x) { return plane_stress_quad(x, material); });
 }
 
 }  // namespace hygear

@@ -7,6 +7,7 @@
 // Stiffness by 2 x 2 Gauss, the four internal modes condensed out; consistent mass. SI units.
 #include <vector>
 
+#include "assembly/cell_assembly.hpp"
 #include "core/types.hpp"
 #include "model/solid_mesh.hpp"
 
@@ -28,10 +29,6 @@ struct QuadMatrices {
 /// The element of corners x (x-y coordinates, counter-clockwise) [m].
 QuadMatrices plane_stress_quad(const Eigen::Matrix<double, 4, 2>& x,
                                const PlaneStressMaterial& material);
-
-struct SolidMatrices {
-  SpMat K, M;  ///< d DOFs per node: node i's are d i + (0: x, 1: y, 2: z); d = 2 here
-};
 
 /// K and M of the given cells of a 2-D mesh (4-node quadrangles; others are refused with
 /// std::invalid_argument naming the cell).

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 namespace hygear {
 
@@ -94,31 +93,9 @@ HexMatrices solid_hex(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial&
 
 SolidMatrices solid_matrices(const SolidMesh& mesh, const std::vector<int>& cells,
                              const SolidMaterial& material) {
-  std::vector<Triplet> tk, tm;
-  for (const int c : cells) {
-    const MeshCell& cell = mesh.cells.at(static_cast<std::size_t>(c));
-    if (cell.type != CellType::Hex8)
-      throw std::invalid_argument("solid_matrices: element " + std::to_string(cell.tag) + " is a " +
-                                  cell_name(cell.type) + "; only 8-node hexahedra are implemented");
-    Eigen::Matrix<double, 8, 3> x;
-    for (int i = 0; i < 8; ++i)
-      x.row(i) =
-          mesh.nodes[static_cast<std::size_t>(cell.nodes[static_cast<std::size_t>(i)])].transpose();
-    const HexMatrices h = solid_hex(x, material);
-    for (int i = 0; i < 24; ++i)
-      for (int j = 0; j < 24; ++j) {
-        const int a = 3 * cell.nodes[static_cast<std::size_t>(i / 3)] + i % 3;
-        const int b = 3 * cell.nodes[static_cast<std::size_t>(j / 3)] + j % 3;
-        tk.emplace_back(a, b, h.K(i, j));
-        tm.emplace_back(a, b, h.M(i, j));
-      }
-  }
-  const int n = 3 * static_cast<int>(mesh.nodes.size());
-  SolidMatrices s;
-  s.K.resize(n, n), s.M.resize(n, n);
-  s.K.setFromTriplets(tk.begin(), tk.end());
-  s.M.setFromTriplets(tm.begin(), tm.end());
-  return s;
+  return assemble_cells<3, 8>(
+      mesh, cells, CellType::Hex8,
+      [&](const Eigen::Matrix<double, 8, 3>& x) { return solid_hex(x, material); });
 }
 
 }  // namespace hygear

@@ -6,7 +6,7 @@
 // elasticity, 2 x 2 x 2 Gauss, consistent mass. gmsh node order. SI units.
 #include <vector>
 
-#include "assembly/plane_stress.hpp"
+#include "assembly/cell_assembly.hpp"
 #include "core/types.hpp"
 #include "model/solid_mesh.hpp"
 

@@ -2,19 +2,16 @@
 // patch test on a distorted element, pure bending exact on a rectangle; and a plain annulus
 // meshed by meshes/make_ring_mesh.py whose free in-plane modes approach the Timoshenko ring of
 // the same rectangular section (tests/support/ring_theory.hpp) as the mesh is refined.
-#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "assembly/plane_stress.hpp"
-#include "io/gmsh_reader.hpp"
 #include "modal/generalized_eigen.hpp"
+#include "support/ring_mesh_script.hpp"
 #include "support/ring_theory.hpp"
 
 using namespace hygear;
@@ -76,30 +73,17 @@ TEST_CASE("the QM6 element: rigid-body modes, patch test, exact pure bending", "
 
 TEST_CASE("a plane-stress annulus converges to the Timoshenko ring of its section",
           "[ring][plane][gmsh]") {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("hygear-annulus-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  struct Cleanup {
-    std::filesystem::path dir;
-    ~Cleanup() {
-      std::error_code ignored;
-      std::filesystem::remove_all(dir, ignored);
-    }
-  } cleanup{dir};
+  test::RingMeshScript script;
   // The NAFEMS ring's square section of equal area: t = b = sqrt(pi) d / 2.
   const double side = std::sqrt(kPi) * 0.05;
   const RingMesh beam = test::nafems_ring(144, true);
   std::vector<std::vector<double>> err;
   for (const double size : {0.04, 0.02}) {
-    const std::string file = (dir / ("annulus" + std::to_string(size) + ".msh")).string();
-    const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
-                            "/meshes/make_ring_mesh.py --annulus 1.0 " + std::to_string(side) +
-                            " --size " + std::to_string(size) + " -o " + file + " > /dev/null";
-    REQUIRE(std::system(cmd.c_str()) == 0);
     io::GmshRequirements req;
     req.dimension = 2;
     req.groups = {{"rim", 2}};
-    const SolidMesh mesh = io::read_gmsh(file, req);
+    const SolidMesh mesh = script.mesh(
+        "--annulus 1.0 " + std::to_string(side) + " --size " + std::to_string(size), req);
     const SolidMatrices s = plane_stress_matrices(mesh, mesh.group("rim")->cells, steel(side));
     modal::EigenOptions o;
     o.method = modal::EigenMethod::ShiftInvert;

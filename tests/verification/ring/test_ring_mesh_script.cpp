@@ -2,41 +2,25 @@
 // the gmsh reader accepts with the groups a flexible ring needs: all cells quadrangles
 // (hexahedra), none inverted (the reader refuses those), the rim's area and volume those of the
 // geometry, the supports on the outer radius.
-#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 
-#include "io/gmsh_reader.hpp"
+#include "support/ring_mesh_script.hpp"
 
 using namespace hygear;
 
 namespace {
 
-struct TempFolder {
-  std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("hygear-ringmesh-" + std::to_string(::getpid()));
-  TempFolder() { std::filesystem::create_directories(path); }
-  ~TempFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path, ignored);
-  }
-};
-
-SolidMesh generate(const TempFolder& dir, int dim) {
-  const std::string out = (dir.path / ("ring" + std::to_string(dim) + ".msh")).string();
-  const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
-                          "/meshes/make_ring_mesh.py --teeth 30 --module 0.01 --rim 0.02 "
-                          "--supports 4 --face-width 0.05 --layers 2 --dim " +
-                          std::to_string(dim) + " -o " + out + " > /dev/null";
-  REQUIRE(std::system(cmd.c_str()) == 0);
+SolidMesh generate(test::RingMeshScript& script, int dim) {
   io::GmshRequirements req;
   req.dimension = dim;
   req.groups = {{"rim", dim}, {"flanks", dim - 1}, {"outer", dim - 1}, {"supports", dim - 1}};
-  return io::read_gmsh(out, req);
+  return script.mesh(
+      "--teeth 30 --module 0.01 --rim 0.02 --supports 4 --face-width 0.05 --layers 2 --dim " +
+          std::to_string(dim),
+      req);
 }
 
 // Area of a quadrangle in the x-y plane (shoelace).
@@ -66,11 +50,11 @@ double hex_volume(const SolidMesh& m, const MeshCell& c) {
 }  // namespace
 
 TEST_CASE("the ring mesh script makes meshes the reader accepts", "[ring][gmsh]") {
-  TempFolder dir;
+  test::RingMeshScript script;
   const double r = 0.15, ra = r - 0.01, rf = r + 0.0125, ro = rf + 0.02;
   // Material: the rim annulus plus the teeth, about half of the tooth annulus.
   const double rim_area = kPi * (ro * ro - rf * rf), teeth_band = kPi * (rf * rf - ra * ra);
-  const SolidMesh plane = generate(dir, 2);
+  const SolidMesh plane = generate(script, 2);
   double area = 0;
   for (int c : plane.group("rim")->cells) {
     REQUIRE(plane.cells[static_cast<std::size_t>(c)].type == CellType::Quad4);
@@ -83,7 +67,7 @@ TEST_CASE("the ring mesh script makes meshes the reader accepts", "[ring][gmsh]"
       CHECK(plane.nodes[static_cast<std::size_t>(n)].head<2>().norm() == Approx(ro).epsilon(1e-6));
   CHECK(plane.group("flanks")->cells.size() >= 60);  // two flanks per tooth at least
 
-  const SolidMesh solid = generate(dir, 3);
+  const SolidMesh solid = generate(script, 3);
   double volume = 0;
   for (int c : solid.group("rim")->cells) {
     const MeshCell& cell = solid.cells[static_cast<std::size_t>(c)];

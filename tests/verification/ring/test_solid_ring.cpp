@@ -3,19 +3,16 @@
 // meshes/make_ring_mesh.py annulus extruded over the face width) whose in-plane modes lie just
 // above the Timoshenko ring of its square section (shared/notes/fe-ring.md: solids about
 // +0.2 % for R/d = 10).
-#include <unistd.h>
 #include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "assembly/solid_hex.hpp"
-#include "io/gmsh_reader.hpp"
 #include "modal/generalized_eigen.hpp"
+#include "support/ring_mesh_script.hpp"
 #include "support/ring_theory.hpp"
 
 using namespace hygear;
@@ -72,31 +69,18 @@ TEST_CASE("the incompatible-mode hexahedron: rigid modes, patch test, exact pure
 
 TEST_CASE("a solid annulus lies just above the Timoshenko ring of its section",
           "[ring][solid][gmsh]") {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("hygear-solid-annulus-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  struct Cleanup {
-    std::filesystem::path dir;
-    ~Cleanup() {
-      std::error_code ignored;
-      std::filesystem::remove_all(dir, ignored);
-    }
-  } cleanup{dir};
+  test::RingMeshScript script;
   const double side = std::sqrt(kPi) * 0.05;  // the NAFEMS square section of equal area
   const RingMesh beam = test::nafems_ring(144, true);
   std::vector<std::vector<double>> err;  // per mesh, per n = 2..5
   for (const auto& [size, layers] : std::vector<std::pair<double, int>>{{0.09, 1}, {0.06, 1}}) {
-    const std::string file = (dir / ("annulus" + std::to_string(layers) + ".msh")).string();
-    const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
-                            "/meshes/make_ring_mesh.py --annulus 1.0 " + std::to_string(side) +
-                            " --size " + std::to_string(size) + " --dim 3 --face-width " +
-                            std::to_string(side) + " --layers " + std::to_string(layers) + " -o " +
-                            file + " > /dev/null";
-    REQUIRE(std::system(cmd.c_str()) == 0);
     io::GmshRequirements req;
     req.dimension = 3;
     req.groups = {{"rim", 3}};
-    const SolidMesh mesh = io::read_gmsh(file, req);
+    const SolidMesh mesh = script.mesh(
+        "--annulus 1.0 " + std::to_string(side) + " --size " + std::to_string(size) +
+            " --dim 3 --face-width " + std::to_string(side) + " --layers " + std::to_string(layers),
+        req);
     const SolidMatrices s = solid_matrices(mesh, mesh.group("rim")->cells, kSteel);
     modal::EigenOptions o;
     o.method = modal::EigenMethod::ShiftInvert;

@@ -1,0 +1,45 @@
+#pragma once
+// Test support: run meshes/make_ring_mesh.py (Debian's python3-gmsh) into a temporary folder
+// that is removed again whatever happens, and read the result with the gmsh reader.
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "io/gmsh_reader.hpp"
+
+namespace hygear::test {
+
+class RingMeshScript {
+ public:
+  RingMeshScript() {
+    static std::atomic<int> counter{0};
+    dir_ = std::filesystem::temp_directory_path() /
+           ("hygear-ringmesh-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    std::filesystem::create_directories(dir_);
+  }
+  ~RingMeshScript() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
+  }
+  RingMeshScript(const RingMeshScript&) = delete;
+  RingMeshScript& operator=(const RingMeshScript&) = delete;
+
+  /// Runs the script with args (plus -o) and reads its mesh with the requirements.
+  SolidMesh mesh(const std::string& args, const io::GmshRequirements& requirements) {
+    const std::string file = (dir_ / ("mesh" + std::to_string(count_++) + ".msh")).string();
+    const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
+                            "/meshes/make_ring_mesh.py " + args + " -o " + file + " > /dev/null";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
+    return io::read_gmsh(file, requirements);
+  }
+
+ private:
+  std::filesystem::path dir_;
+  int count_ = 0;
+};
+
+}  // namespace hygear::test
