@@ -2,6 +2,7 @@
 // dihedral symmetry splits a free-ring pair n exactly when 2 n = 0 (mod N) and leaves every
 // other pair degenerate (shared/notes/fe-ring.md; Wu & Parker 2008). The support rows come from
 // the element's shape functions, so supports between nodes are as good as supports on nodes.
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -181,4 +182,60 @@ TEST_CASE("the ring's contact row reduces to the rigid ring's point motion", "[r
         CHECK(row.dot(q) == Approx(expected).margin(tol));
       }
     }
+}
+
+TEST_CASE("soft supports shift the ring's pairs as first-order perturbation theory says",
+          "[ring]") {
+  // A flexural pair n of the free ring, w = W cos(n theta), u = U sin(n theta) (and the sine
+  // partner), modal mass M_n = pi R [rho A (W^2 + U^2) + rho I Psi^2]; N supports at psi_j:
+  //   d(omega^2) = N (k_r W^2 + k_t U^2) / (2 M_n) +- |k_r W^2 - k_t U^2| |sum_j e^{2 i n psi_j}|
+  //                / (2 M_n)   (shared/notes/fe-ring.md),
+  // the amplitudes from the analytic Timoshenko ring's 3 x 3 problem.
+  const RingMesh r = test::nafems_ring(288);
+  const RingSection& s = r.section;
+  const double kr = 1e5, kt = 2.5e4;  // shifts of omega^2 up to 1.5 %: first order
+  const RingMatrices free_ring = ring_matrices(r);
+  modal::EigenOptions o;
+  o.method = modal::EigenMethod::ShiftInvert;
+  o.count = 14;
+  o.tolerance = 1e-13;
+  const modal::EigenResult f0 = modal::solve_generalized(free_ring.K, free_ring.M, o);
+  for (const int supports : {3, 4}) {
+    RingMatrices m = ring_matrices(r);
+    for (int j = 0; j < supports; ++j) add_ring_support(r, 2 * kPi * j / supports, kr, kt, m.K);
+    const modal::EigenResult f = modal::solve_generalized(m.K, m.M, o);
+    for (int n = 2; n <= 4; ++n) {
+      // Amplitudes of the analytic flexural mode of harmonic n (the 3 x 3 problem's lowest).
+      const double R = r.radius, EA = s.youngs_modulus * s.area, EI = s.youngs_modulus * s.inertia;
+      const double kGA = s.shear_factor * s.shear_modulus() * s.area;
+      Mat K(3, 3), M = Mat::Zero(3, 3);
+      K << EA / (R * R) + n * n * kGA / (R * R), n * EA / (R * R) + n * kGA / (R * R), -n * kGA / R,
+          n * EA / (R * R) + n * kGA / (R * R), n * n * EA / (R * R) + kGA / (R * R), -kGA / R,
+          -n * kGA / R, -kGA / R, n * n * EI / (R * R) + kGA;
+      M(0, 0) = M(1, 1) = s.density * s.area;
+      M(2, 2) = s.density * s.inertia;
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(K, M);
+      const Vec a = es.eigenvectors().col(0);  // (W, U, Psi)
+      const double Mn = kPi * R * a.dot(M * a), W2 = a(0) * a(0), U2 = a(1) * a(1);
+      double cs = 0, sn = 0;
+      for (int j = 0; j < supports; ++j)
+        cs += std::cos(2 * n * 2 * kPi * j / supports),
+            sn += std::sin(2 * n * 2 * kPi * j / supports);
+      const double mean = supports * (kr * W2 + kt * U2) / (2 * Mn);
+      const double half_split = std::abs(kr * W2 - kt * U2) * std::hypot(cs, sn) / (2 * Mn);
+      const int i = 3 + 2 * (n - 2);  // the free ring's pair (after its three rigid modes)
+      // The supported ring's pair: the two modes within 5 % of the free pair (the former rigid
+      // modes now sit on the soft supports, far below).
+      std::vector<double> shifts;
+      for (int k = 0; k < o.count && shifts.size() < 2; ++k)
+        if (std::abs(f.omega2(k) / f0.omega2(i) - 1) < 0.05)
+          shifts.push_back(f.omega2(k) - f0.omega2(i));
+      INFO(supports << " supports, n = " << n << ": " << shifts.size() << " modes near the pair");
+      REQUIRE(shifts.size() == 2);
+      INFO(supports << " supports, n = " << n << ": shifts " << shifts[0] << ", " << shifts[1]
+                    << "; first order " << mean - half_split << ", " << mean + half_split);
+      CHECK(shifts[0] == Approx(mean - half_split).epsilon(0.01).margin(1e-6 * mean));
+      CHECK(shifts[1] == Approx(mean + half_split).epsilon(0.01).margin(1e-6 * mean));
+    }
+  }
 }
