@@ -1,5 +1,6 @@
 #include "io/gmsh_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>

@@ -7,6 +7,7 @@
 // element (negative area or Jacobian at a corner), a 2-D mesh off the x-y plane, a required
 // physical group that is missing, of the wrong dimension or empty, a truncated file.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/solid_mesh.hpp"

@@ -190,8 +190,8 @@ void LowRankUpdate::solve(const Vec& b, Vec& x) const {
   const int d = support_size();
   yd_.resize(d);
   for (int i = 0; i < d; ++i) yd_(i) = x(support_[i]);
-  rhs_.noalias() = V_.leftCols(r_).transpose() * yd_;
-  s_ = lu_.solve(rhs_);
+  vy_.noalias() = V_.leftCols(r_).transpose() * yd_;
+  s_ = lu_.solve(vy_);
   us_.noalias() = U_.leftCols(r_) * s_;  // x = y - Z_D us
   if (mode_ == Mode::StoredZ) {
     if (coupled_size() > 0) {

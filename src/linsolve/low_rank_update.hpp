@@ -103,7 +103,7 @@ class LowRankUpdate {
   int r_ = 0;
   Eigen::PartialPivLU<Mat> lu_;
   Mode mode_ = Mode::StoredZ;
-  mutable Vec yd_, s_, us_, t_, rhs_;                            ///< solve workspaces
+  mutable Vec yd_, vy_, s_, us_, t_, rhs_;  ///< solve workspaces (rhs_: n, two-solve mode)
   std::vector<std::unique_ptr<TermWorkspace>> term_workspaces_;  ///< by term size
 };
 
