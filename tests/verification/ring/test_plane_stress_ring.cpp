@@ -93,8 +93,6 @@ TEST_CASE("a plane-stress annulus converges to the Timoshenko ring of its sectio
     for (int n = 2; n <= 5; ++n) {
       const double f = std::sqrt(e.omega2(3 + 2 * (n - 2))) / (2 * kPi);
       row.push_back(f / test::ring_flexural_hz(beam, n) - 1);
-      WARN("size " << size << " n " << n << " f " << f << " beam "
-                   << test::ring_flexural_hz(beam, n));
     }
     err.push_back(row);
   }
