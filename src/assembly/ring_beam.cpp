@@ -50,7 +50,7 @@ BeamElementMatrices planar_timoshenko_element(const RingSection& s, double lengt
     const double xi = kGaussX[g], w = kGaussW[g] * L;
     double v[4], psi[4], dv[4], dpsi[4];
     timoshenko_shape(xi, L, phi, v, psi);
-    // Derivatives d/dx by a central difference would lose digits: differentiate exactly.
+    // d/dx of the shape functions above.
     const double d = 1 / (1 + phi), x2 = xi * xi;
     dv[0] = d * (-6 * xi + 6 * x2 - phi) / L;
     dv[1] = d * (1 - 4 * xi + 3 * x2 + 0.5 * phi * (1 - 2 * xi));
@@ -122,12 +122,7 @@ RingPoint ring_point(const RingMesh& ring, double theta) {
   std::copy(dofs, dofs + 6, p.dofs);
   const ElementFrame f = element_frame(ring, p.element);
   double v[4], psi[4];
-  const double phi = ring.section.shear
-                         ? 12 * ring.section.youngs_modulus * ring.section.inertia /
-                               (ring.section.shear_factor * ring.section.shear_modulus() *
-                                ring.section.area * f.length * f.length)
-                         : 0.0;
-  timoshenko_shape(p.xi, f.length, phi, v, psi);
+  timoshenko_shape(p.xi, f.length, shear_parameter(ring.section, f.length), v, psi);
   // Local rows: u_x = (1 - xi) q0 + xi q3; u_y = v . (q1, q2, q4, q5); r_z = psi . (same).
   Eigen::Matrix<double, 6, 1> ux = Eigen::Matrix<double, 6, 1>::Zero(), uy = ux, rz = ux;
   ux(0) = 1 - p.xi, ux(3) = p.xi;

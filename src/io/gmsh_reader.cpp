@@ -16,42 +16,16 @@ namespace {
 
 const char* kEntityKind[4] = {"point", "curve", "surface", "volume"};
 
-// gmsh element type numbers (the MSH format's table) -> supported cell types.
+// gmsh element type numbers (the MSH format's table) of the supported cell types.
 bool cell_type_of(int gmsh_type, CellType& t) {
-  switch (gmsh_type) {
-    case 1:
-      t = CellType::Line2;
-      return true;
-    case 2:
-      t = CellType::Tri3;
-      return true;
-    case 3:
-      t = CellType::Quad4;
-      return true;
-    case 4:
-      t = CellType::Tet4;
-      return true;
-    case 5:
-      t = CellType::Hex8;
-      return true;
-    case 8:
-      t = CellType::Line3;
-      return true;
-    case 9:
-      t = CellType::Tri6;
-      return true;
-    case 11:
-      t = CellType::Tet10;
-      return true;
-    case 15:
-      t = CellType::Point;
-      return true;
-    case 16:
-      t = CellType::Quad8;
-      return true;
-    default:
-      return false;
-  }
+  static const std::map<int, CellType> types = {
+      {1, CellType::Line2},  {2, CellType::Tri3},  {3, CellType::Quad4}, {4, CellType::Tet4},
+      {5, CellType::Hex8},   {8, CellType::Line3}, {9, CellType::Tri6},  {11, CellType::Tet10},
+      {15, CellType::Point}, {16, CellType::Quad8}};
+  const auto it = types.find(gmsh_type);
+  if (it == types.end()) return false;
+  t = it->second;
+  return true;
 }
 
 std::string unsupported_name(int gmsh_type) {
@@ -74,11 +48,16 @@ class Reader {
     }
   }
 
-  [[noreturn]] void fail(const std::string& what, int line = -1) const {
-    throw InputError(path_, line < 0 ? current_ : line, section_, what);
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path_, current_, section_, what);
   }
 
-  bool at_end() const { return pos_ >= lines_.size(); }
+  /// Only blank lines (or nothing) left.
+  bool at_end() const {
+    for (std::size_t i = pos_; i < lines_.size(); ++i)
+      if (lines_[i].find_first_not_of(" \t") != std::string::npos) return false;
+    return true;
+  }
   int line_number() const { return current_; }
 
   /// The next line's tokens (blank lines skipped).
@@ -307,12 +286,7 @@ SolidMesh parse_gmsh(const std::string& text, const std::string& path,
   std::vector<int> cell_lines;
   bool format = false, nodes = false, elements = false, have_entities = false;
   while (!r.at_end()) {
-    std::vector<std::string> t;
-    try {
-      t = r.next();
-    } catch (const InputError&) {
-      break;  // only blank lines left
-    }
+    const std::vector<std::string> t = r.next();
     const std::string& s = t[0];
     if (s.empty() || s[0] != '$')
       r.fail("expected a section ($MeshFormat, $Nodes, ...), found '" + s + "'");

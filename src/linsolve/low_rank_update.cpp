@@ -177,12 +177,6 @@ void LowRankUpdate::add_rank_one(const std::vector<int>& dofs, const Vec& g, dou
   ++r_;
 }
 
-Vec LowRankUpdate::solve(const Vec& b) const {
-  Vec x(n_);
-  solve(b, x);
-  return x;
-}
-
 void LowRankUpdate::solve(const Vec& b, Vec& x) const {
   if (!base_) throw std::logic_error("LowRankUpdate: no factored base matrix");
   base_->solve(b, x);  // y = J0^{-1} b

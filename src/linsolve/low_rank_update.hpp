@@ -63,9 +63,8 @@ class LowRankUpdate {
   /// 0 when S is not finite).
   double factor();
 
-  /// x = J^{-1} b with the last factor().
-  Vec solve(const Vec& b) const;
-  /// The same into x (x distinct from b; no allocation once the workspaces have their size).
+  /// x = J^{-1} b with the last factor() (x distinct from b; no allocation once the
+  /// workspaces have their size).
   void solve(const Vec& b, Vec& x) const;
   Mode mode() const { return mode_; }
   /// k = |C|: the columns of Z_D stored (0 when J0 couples D to nothing else).

@@ -2,70 +2,41 @@
 
 namespace hygear {
 
+namespace {
+
+struct CellInfo {
+  int dimension, nodes;
+  const char* name;
+};
+
+// In the order of CellType.
+constexpr CellInfo kCells[] = {{0, 1, "point"},
+                               {1, 2, "2-node line"},
+                               {1, 3, "3-node line"},
+                               {2, 3, "3-node triangle"},
+                               {2, 4, "4-node quadrangle"},
+                               {2, 6, "6-node triangle"},
+                               {2, 8, "8-node quadrangle"},
+                               {3, 4, "4-node tetrahedron"},
+                               {3, 8, "8-node hexahedron"},
+                               {3, 10, "10-node tetrahedron"}};
+
+const CellInfo& info(CellType t) {
+  return kCells[static_cast<int>(t)];
+}
+
+}  // namespace
+
 int cell_dimension(CellType t) {
-  switch (t) {
-    case CellType::Point:
-      return 0;
-    case CellType::Line2:
-    case CellType::Line3:
-      return 1;
-    case CellType::Tri3:
-    case CellType::Quad4:
-    case CellType::Tri6:
-    case CellType::Quad8:
-      return 2;
-    default:
-      return 3;
-  }
+  return info(t).dimension;
 }
 
 int cell_node_count(CellType t) {
-  switch (t) {
-    case CellType::Point:
-      return 1;
-    case CellType::Line2:
-      return 2;
-    case CellType::Line3:
-    case CellType::Tri3:
-      return 3;
-    case CellType::Quad4:
-    case CellType::Tet4:
-      return 4;
-    case CellType::Tri6:
-      return 6;
-    case CellType::Quad8:
-    case CellType::Hex8:
-      return 8;
-    case CellType::Tet10:
-      return 10;
-  }
-  return 0;
+  return info(t).nodes;
 }
 
 const char* cell_name(CellType t) {
-  switch (t) {
-    case CellType::Point:
-      return "point";
-    case CellType::Line2:
-      return "2-node line";
-    case CellType::Line3:
-      return "3-node line";
-    case CellType::Tri3:
-      return "3-node triangle";
-    case CellType::Quad4:
-      return "4-node quadrangle";
-    case CellType::Tri6:
-      return "6-node triangle";
-    case CellType::Quad8:
-      return "8-node quadrangle";
-    case CellType::Tet4:
-      return "4-node tetrahedron";
-    case CellType::Hex8:
-      return "8-node hexahedron";
-    case CellType::Tet10:
-      return "10-node tetrahedron";
-  }
-  return "?";
+  return info(t).name;
 }
 
 const PhysicalGroup* SolidMesh::group(const std::string& name) const {

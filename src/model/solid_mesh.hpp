@@ -9,6 +9,7 @@
 
 namespace hygear {
 
+/// (The order is that of the table in solid_mesh.cpp.)
 enum class CellType { Point, Line2, Line3, Tri3, Quad4, Tri6, Quad8, Tet4, Hex8, Tet10 };
 
 /// Dimension of a cell type (0 point, 1 line, 2 surface, 3 volume) and its node count.

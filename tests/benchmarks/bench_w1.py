@@ -36,25 +36,21 @@ def mesh_frequency(hygear, case, mesh, scratch):
     sys.exit(f"no mesh {mesh} in {case}")
 
 
-def run(hygear, case, args, scratch, repeat):
-    """Best of `repeat` runs: (wall [s], loop [s], summary)."""
-    best = None
-    for _ in range(repeat):
-        out = os.path.join(scratch, "run")
-        shutil.rmtree(out, ignore_errors=True)
-        t0 = time.perf_counter()
-        p = subprocess.run([hygear, "transient", case, "-o", out] + args, capture_output=True,
-                           text=True)
-        wall = time.perf_counter() - t0
-        if p.returncode != 0:
-            sys.exit(f"{hygear} failed ({p.returncode}):\n{p.stderr[-2000:]}")
-        m = re.search(r"transient done: \d+ steps to t = \S+ s in ([0-9.eE+-]+) s", p.stderr)
-        loop = float(m.group(1)) if m else float("nan")
-        with open(os.path.join(out, "summary.json")) as f:
-            summary = json.load(f)
-        if best is None or loop < best[1]:
-            best = (wall, loop, summary)
-    return best
+def run(hygear, case, args, scratch):
+    """One run: (wall [s], loop [s], summary)."""
+    out = os.path.join(scratch, "run")
+    shutil.rmtree(out, ignore_errors=True)
+    t0 = time.perf_counter()
+    p = subprocess.run([hygear, "transient", case, "-o", out] + args, capture_output=True,
+                       text=True)
+    wall = time.perf_counter() - t0
+    if p.returncode != 0:
+        sys.exit(f"{hygear} failed ({p.returncode}):\n{p.stderr[-2000:]}")
+    m = re.search(r"transient done: \d+ steps to t = \S+ s in ([0-9.eE+-]+) s", p.stderr)
+    loop = float(m.group(1)) if m else float("nan")
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    return wall, loop, summary
 
 
 def numbers(j, prefix=""):
@@ -99,7 +95,7 @@ def main():
             for name, exe, args in configs:
                 if name.startswith("before") and r > 0:
                     continue  # two minutes a run: once
-                res = run(exe, a.case, args, scratch, 1)
+                res = run(exe, a.case, args, scratch)
                 if name not in best or res[1] < best[name][1]:
                     best[name] = res
         rows = [(name, best[name]) for name, _, _ in configs]

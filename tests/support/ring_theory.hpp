@@ -59,6 +59,21 @@ inline std::vector<double> ring_lambdas(const RingTheory& t, int n) {
   return roots;
 }
 
+/// The 3 x 3 stiffness and mass of harmonic n from the energies (amplitudes W, U, Psi); a
+/// shear-rigid section gets kappa G A = 1e6 E A.
+inline void harmonic_matrices(const RingMesh& r, int n, Mat& K, Mat& M) {
+  const RingSection& s = r.section;
+  const double R = r.radius, EA = s.youngs_modulus * s.area, EI = s.youngs_modulus * s.inertia;
+  const double kGA = s.shear ? s.shear_factor * s.shear_modulus() * s.area : 1e6 * EA;
+  K.resize(3, 3);
+  K << EA / (R * R) + n * n * kGA / (R * R), n * EA / (R * R) + n * kGA / (R * R), -n * kGA / R,
+      n * EA / (R * R) + n * kGA / (R * R), n * n * EA / (R * R) + kGA / (R * R), -kGA / R,
+      -n * kGA / R, -kGA / R, n * n * EI / (R * R) + kGA;
+  M = Mat::Zero(3, 3);
+  M(0, 0) = M(1, 1) = s.density * s.area;
+  M(2, 2) = s.rotary_inertia ? s.density * s.inertia : 0.0;
+}
+
 /// The flexural (lowest) frequency of harmonic n [Hz].
 inline double ring_flexural_hz(const RingMesh& r, int n) {
   const RingTheory t = ring_theory(r);

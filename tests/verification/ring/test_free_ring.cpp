@@ -18,20 +18,6 @@ using test::ring_flexural_hz;
 
 namespace {
 
-// The 3 x 3 stiffness and mass of harmonic n from the energies (amplitudes W, U, Psi).
-void harmonic_matrices(const RingMesh& r, int n, Mat& K, Mat& M) {
-  const RingSection& s = r.section;
-  const double R = r.radius, EA = s.youngs_modulus * s.area, EI = s.youngs_modulus * s.inertia;
-  const double kGA = s.shear ? s.shear_factor * s.shear_modulus() * s.area : 1e6 * EA;
-  K.resize(3, 3);
-  K << EA / (R * R) + n * n * kGA / (R * R), n * EA / (R * R) + n * kGA / (R * R), -n * kGA / R,
-      n * EA / (R * R) + n * kGA / (R * R), n * n * EA / (R * R) + kGA / (R * R), -kGA / R,
-      -n * kGA / R, -kGA / R, n * n * EI / (R * R) + kGA;
-  M = Mat::Zero(3, 3);
-  M(0, 0) = M(1, 1) = s.density * s.area;
-  M(2, 2) = s.rotary_inertia ? s.density * s.inertia : 0.0;
-}
-
 // FE frequencies [Hz] of the free ring, ascending (3 rigid-body modes first).
 std::vector<double> fe_frequencies(const RingMesh& r, int count) {
   const RingMatrices m = ring_matrices(r);
@@ -60,7 +46,7 @@ TEST_CASE("the ring cubic is the determinant of the harmonic's energy eigenprobl
         const RingMesh r = variant(72, square, timoshenko);
         if (!timoshenko) continue;  // the 3 x 3 form needs a finite shear stiffness and rho I > 0
         Mat K, M;
-        harmonic_matrices(r, n, K, M);
+        test::harmonic_matrices(r, n, K, M);
         const Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(K, M);
         const test::RingTheory t = test::ring_theory(r);
         const std::vector<double> lambdas = test::ring_lambdas(t, n);

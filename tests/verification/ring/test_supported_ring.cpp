@@ -192,7 +192,6 @@ TEST_CASE("soft supports shift the ring's pairs as first-order perturbation theo
   //                / (2 M_n)   (shared/notes/fe-ring.md),
   // the amplitudes from the analytic Timoshenko ring's 3 x 3 problem.
   const RingMesh r = test::nafems_ring(288);
-  const RingSection& s = r.section;
   const double kr = 1e5, kt = 2.5e4;  // shifts of omega^2 up to 1.5 %: first order
   const RingMatrices free_ring = ring_matrices(r);
   modal::EigenOptions o;
@@ -206,17 +205,11 @@ TEST_CASE("soft supports shift the ring's pairs as first-order perturbation theo
     const modal::EigenResult f = modal::solve_generalized(m.K, m.M, o);
     for (int n = 2; n <= 4; ++n) {
       // Amplitudes of the analytic flexural mode of harmonic n (the 3 x 3 problem's lowest).
-      const double R = r.radius, EA = s.youngs_modulus * s.area, EI = s.youngs_modulus * s.inertia;
-      const double kGA = s.shear_factor * s.shear_modulus() * s.area;
-      Mat K(3, 3), M = Mat::Zero(3, 3);
-      K << EA / (R * R) + n * n * kGA / (R * R), n * EA / (R * R) + n * kGA / (R * R), -n * kGA / R,
-          n * EA / (R * R) + n * kGA / (R * R), n * n * EA / (R * R) + kGA / (R * R), -kGA / R,
-          -n * kGA / R, -kGA / R, n * n * EI / (R * R) + kGA;
-      M(0, 0) = M(1, 1) = s.density * s.area;
-      M(2, 2) = s.density * s.inertia;
+      Mat K, M;
+      test::harmonic_matrices(r, n, K, M);
       const Eigen::GeneralizedSelfAdjointEigenSolver<Mat> es(K, M);
       const Vec a = es.eigenvectors().col(0);  // (W, U, Psi)
-      const double Mn = kPi * R * a.dot(M * a), W2 = a(0) * a(0), U2 = a(1) * a(1);
+      const double Mn = kPi * r.radius * a.dot(M * a), W2 = a(0) * a(0), U2 = a(1) * a(1);
       double cs = 0, sn = 0;
       for (int j = 0; j < supports; ++j)
         cs += std::cos(2 * n * 2 * kPi * j / supports),
