@@ -34,7 +34,7 @@ nlohmann::json export_matrices(const GearSystem& system, const std::string& out_
   const std::vector<MeshCoupling> mcs = as.mesh_couplings(c0);
   for (std::size_t m = 0; m < mcs.size(); ++m) {
     Vec g = Vec::Zero(dofs.size());
-    for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i) g(mcs[m].dofs[i]) = mcs[m].g(i);
+    for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i) g(mcs[m].dofs[i]) += mcs[m].g(i);
     const GearMesh& mesh = model.meshes[m];
     const std::string file = "mesh_" + mesh.name + "_g.mtx";
     output::write_matrix_market(out_dir + "/" + file, g,

@@ -33,8 +33,15 @@ void GearSystem::check_fe_rings_held() const {
     const Vec x =
         ring_nodal_displacements(ring, dofs_->ring_first(static_cast<int>(r)), kinematics_);
     double turn = 0;  // mean u / R per unit input rotation
-    for (int j = 0; j < ring.mesh.elements; ++j) turn += x(3 * j + 1) / ring.mesh.radius;
-    turn /= ring.mesh.elements;
+    if (ring.is_solid()) {
+      const std::vector<Vec3>& nodes = ring.solid->mesh.nodes;
+      for (std::size_t j = 0; j < nodes.size(); ++j)
+        turn += (nodes[j].x() * x(2 * j + 1) - nodes[j].y() * x(2 * j)) /
+                nodes[j].head<2>().squaredNorm() / static_cast<double>(nodes.size());
+    } else {
+      for (int j = 0; j < ring.mesh.elements; ++j) turn += x(3 * j + 1) / ring.mesh.radius;
+      turn /= ring.mesh.elements;
+    }
     if (std::abs(turn) > 1e-9)
       throw InputError(model_.source_file, 0, "flexible_rings",
                        "the FE ring of '" + model_.bodies[ring.body].name +
@@ -79,7 +86,7 @@ void GearSystem::compute_kinematics() {
   Vec rhs = Vec::Zero(n - 1);
   for (int j = 0; j < K.outerSize(); ++j)
     for (SpMat::InnerIterator it(K, j); it; ++it) {
-      if (it.row() == in) continue;
+      if (it.row() == in || it.value() == 0) continue;  // (the pattern's unused slots)
       if (j == in)
         rhs(pos[it.row()]) -= it.value();
       else

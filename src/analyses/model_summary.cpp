@@ -98,7 +98,28 @@ nlohmann::json model_summary_json(const GearSystem& system) {
   for (std::size_t r = 0; r < m.flexible_rings.size(); ++r) {
     const FlexibleRing& f = m.flexible_rings[r];
     const RingSection& sec = f.mesh.section;
+    if (f.is_solid()) {
+      const SolidRim& rim = *f.solid;
+      rings.push_back(
+          {{"body", m.bodies[f.body].name},
+           {"rim", "plane_stress"},
+           {"mesh_file", rim.mesh.file},
+           {"nodes", rim.mesh.nodes.size()},
+           {"cells", rim.cells.size()},
+           {"dofs", f.dof_count()},
+           {"first_dof", system.dofs().ring_first(static_cast<int>(r))},
+           {"tooth_spaces", rim.flanks[0].size()},
+           {"outer_radius_m", rim.outer_radius},
+           {"face_width_m", rim.thickness},
+           {"youngs_modulus_Pa", rim.youngs_modulus},
+           {"density_kg_per_m3", rim.density},
+           {"mass_kg", rim.mass()},
+           {"supports", f.supports.size()},
+           {"foundation_N_per_m2", {f.foundation.k_radial, f.foundation.k_tangential}}});
+      continue;
+    }
     rings.push_back({{"body", m.bodies[f.body].name},
+                     {"rim", "beam"},
                      {"elements", f.mesh.elements},
                      {"dofs", 3 * f.mesh.elements},
                      {"first_dof", system.dofs().ring_first(static_cast<int>(r))},
@@ -139,7 +160,7 @@ nlohmann::json model_summary_json(const GearSystem& system) {
 std::string model_summary_text(const GearSystem& system) {
   const Model& m = system.model();
   std::ostringstream o;
-  char line[256];
+  char line[1024];
   o << "case " << printable(m.name) << ": " << m.bodies.size() << " bodies, "
     << system.dofs().size() << " DOFs (" << dof_set_name(m.dof_set) << "), " << m.meshes.size()
     << " meshes, " << m.bearings.size() << " bearings, " << m.shafts.size() << " shafts\n\n";
@@ -191,6 +212,21 @@ std::string model_summary_text(const GearSystem& system) {
   for (std::size_t r = 0; r < m.flexible_rings.size(); ++r) {
     const FlexibleRing& f = m.flexible_rings[r];
     const RingSection& sec = f.mesh.section;
+    if (f.is_solid()) {
+      const SolidRim& rim = *f.solid;
+      std::snprintf(
+          line, sizeof line,
+          "\nFE ring %s: plane-stress mesh %s, %zu quadrangles, %zu nodes (%d DOFs from "
+          "%d), %zu tooth spaces, outer R = %.1f mm, E = %.4g Pa, mass %.4g kg, %zu "
+          "supports%s\n",
+          printable(m.bodies[f.body].name).c_str(), printable(rim.mesh.file).c_str(),
+          rim.cells.size(), rim.mesh.nodes.size(), f.dof_count(),
+          system.dofs().ring_first(static_cast<int>(r)), rim.flanks[0].size(),
+          rim.outer_radius * 1e3, rim.youngs_modulus, rim.mass(), f.supports.size(),
+          f.foundation.k_radial > 0 || f.foundation.k_tangential > 0 ? " + foundation" : "");
+      o << line;
+      continue;
+    }
     std::snprintf(
         line, sizeof line,
         "\nFE ring %s: %d Timoshenko elements (%d DOFs from %d), R = %.1f mm, A = %.4g "

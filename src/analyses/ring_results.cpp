@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assembly/plane_stress.hpp"
 #include "assembly/ring_beam.hpp"
 #include "output/csv_writer.hpp"
 
@@ -45,29 +46,184 @@ RingNodeResults ring_node_results(const GearSystem& system, int r, const Vec& q)
   return out;
 }
 
+namespace {
+
+double angle_of(const Vec3& x) {
+  const double a = std::atan2(x.y(), x.x());
+  return a < 0 ? a + 2 * kPi : a;
+}
+
+// Radial and tangential displacement of a plane-stress rim's node j.
+std::pair<double, double> polar(const SolidRim& rim, const Vec& x, int j) {
+  const double t = angle_of(rim.mesh.nodes[j]), c = std::cos(t), s = std::sin(t);
+  return {c * x(2 * j) + s * x(2 * j + 1), -s * x(2 * j) + c * x(2 * j + 1)};
+}
+
+}  // namespace
+
+SolidRimResults solid_rim_results(const GearSystem& system, int r, const Vec& q) {
+  const FlexibleRing& ring = system.model().flexible_rings[r];
+  const SolidRim& rim = *ring.solid;
+  const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
+  const PlaneStressMaterial mat{rim.youngs_modulus, rim.poisson_ratio, rim.density, rim.thickness};
+  SolidRimResults out;
+  const std::size_t n = rim.cells.size();
+  out.sigma_rr.resize(n), out.sigma_tt.resize(n), out.tau_rt.resize(n);
+  out.von_mises.resize(n), out.energy_density.resize(n);
+  for (std::size_t e = 0; e < n; ++e) {
+    const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])];
+    Eigen::Matrix<double, 4, 2> corners;
+    Eigen::Matrix<double, 8, 1> u;
+    Vec3 centre = Vec3::Zero();
+    for (int i = 0; i < 4; ++i) {
+      const Vec3& p = rim.mesh.nodes[cell.nodes[i]];
+      corners.row(i) << p.x(), p.y();
+      u(2 * i) = x(2 * cell.nodes[i]), u(2 * i + 1) = x(2 * cell.nodes[i] + 1);
+      centre += p / 4;
+    }
+    const PlaneStressPoint pt = plane_stress_centre(corners, mat, u);
+    const double t = angle_of(centre), c = std::cos(t), s = std::sin(t);
+    const double sx = pt.stress(0), sy = pt.stress(1), txy = pt.stress(2);
+    out.sigma_rr[e] = c * c * sx + s * s * sy + 2 * c * s * txy;
+    out.sigma_tt[e] = s * s * sx + c * c * sy - 2 * c * s * txy;
+    out.tau_rt[e] = (sy - sx) * c * s + (c * c - s * s) * txy;
+    out.von_mises[e] = pt.von_mises();
+    out.energy_density[e] = pt.energy_density();
+  }
+  return out;
+}
+
+const char* ring_stress_key(const FlexibleRing& ring) {
+  return ring.is_solid() ? "max_von_mises_stress_Pa" : "max_fibre_stress_Pa";
+}
+
+RingPeaks ring_peaks(const GearSystem& system, int r, const Vec& q) {
+  const FlexibleRing& ring = system.model().flexible_rings[r];
+  RingPeaks p;
+  if (!ring.is_solid()) {
+    const RingNodeResults res = ring_node_results(system, r, q);
+    for (std::size_t j = 0; j < res.theta.size(); ++j) {
+      if (res.stress[j] > p.stress) p.stress = res.stress[j], p.stress_angle = res.theta[j];
+      if (std::abs(res.w[j]) > p.radial)
+        p.radial = std::abs(res.w[j]), p.radial_angle = res.theta[j];
+    }
+    return p;
+  }
+  const SolidRim& rim = *ring.solid;
+  const SolidRimResults res = solid_rim_results(system, r, q);
+  for (std::size_t e = 0; e < res.von_mises.size(); ++e)
+    if (res.von_mises[e] > p.stress) {
+      const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])];
+      p.stress = res.von_mises[e], p.stress_angle = angle_of(rim.mesh.nodes[cell.nodes[0]]);
+    }
+  const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
+  for (int j = 0; j < static_cast<int>(rim.mesh.nodes.size()); ++j) {
+    const double ur = std::abs(polar(rim, x, j).first);
+    if (ur > p.radial) p.radial = ur, p.radial_angle = angle_of(rim.mesh.nodes[j]);
+  }
+  return p;
+}
+
 output::RingShape ring_shape(const GearSystem& system, int r) {
   const FlexibleRing& ring = system.model().flexible_rings[r];
   output::RingShape s;
   s.name = system.model().bodies[ring.body].name;
-  s.radius = ring.mesh.radius;
-  s.depth = 2 * ring.mesh.section.extreme_fibre;
-  for (int j = 0; j < ring.mesh.elements; ++j) s.theta.push_back(ring_node_angle(ring.mesh, j));
+  if (ring.is_solid()) {  // the mesh itself
+    const SolidRim& rim = *ring.solid;
+    s.points = rim.mesh.nodes;
+    for (const int c : rim.cells) {
+      const std::vector<int>& n = rim.mesh.cells[static_cast<std::size_t>(c)].nodes;
+      s.quads.push_back({n[0], n[1], n[2], n[3]});
+    }
+    return s;
+  }
+  // A beam rim: quads across the depth, points 2 j (inner fibre) and 2 j + 1 (outer).
+  const int N = ring.mesh.elements;
+  const double half = ring.mesh.section.extreme_fibre;
+  for (int j = 0; j < N; ++j) {
+    const double t = ring_node_angle(ring.mesh, j);
+    for (const double r_side : {ring.mesh.radius - half, ring.mesh.radius + half})
+      s.points.emplace_back(r_side * std::cos(t), r_side * std::sin(t), 0.0);
+  }
+  for (int e = 0; e < N; ++e) {
+    const int a = e, b = (e + 1) % N;
+    s.quads.push_back({2 * a, 2 * b, 2 * b + 1, 2 * a + 1});
+  }
   return s;
 }
 
 output::RingState ring_state(const GearSystem& system, int r, const Vec& q) {
-  RingNodeResults res = ring_node_results(system, r, q);
+  const FlexibleRing& ring = system.model().flexible_rings[r];
   output::RingState s;
-  s.w = std::move(res.w), s.u = std::move(res.u), s.psi = std::move(res.psi);
-  s.energy_density = std::move(res.element_energy_density);
-  s.stress = std::move(res.element_stress);
-  s.hoop_force = std::move(res.element_axial);
-  s.moment = std::move(res.element_moment);
+  if (ring.is_solid()) {
+    const SolidRim& rim = *ring.solid;
+    const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
+    for (std::size_t j = 0; j < rim.mesh.nodes.size(); ++j)
+      s.displacement.emplace_back(x(2 * j), x(2 * j + 1), 0.0);
+    SolidRimResults res = solid_rim_results(system, r, q);
+    s.cell_values = {{"strain_energy_density_J_per_m3", std::move(res.energy_density)},
+                     {"von_mises_stress_Pa", std::move(res.von_mises)},
+                     {"radial_stress_Pa", std::move(res.sigma_rr)},
+                     {"hoop_stress_Pa", std::move(res.sigma_tt)},
+                     {"shear_stress_Pa", std::move(res.tau_rt)}};
+    return s;
+  }
+  // A beam rim: a point of the section at offset o from the centre line moves by
+  // w e_r + (u + psi o) e_theta (the section stays plane).
+  RingNodeResults res = ring_node_results(system, r, q);
+  const double half = ring.mesh.section.extreme_fibre;
+  output::PointVectors rotation{"rotation_rad", {}};
+  for (std::size_t j = 0; j < res.theta.size(); ++j) {
+    const double c = std::cos(res.theta[j]), sn = std::sin(res.theta[j]);
+    for (const double o : {-half, half}) {
+      const double ut = res.u[j] + res.psi[j] * o;
+      s.displacement.emplace_back(res.w[j] * c - ut * sn, res.w[j] * sn + ut * c, 0.0);
+      rotation.values.emplace_back(0.0, 0.0, res.psi[j]);
+    }
+  }
+  s.point_vectors.push_back(std::move(rotation));
+  s.cell_values = {{"strain_energy_density_J_per_m3", std::move(res.element_energy_density)},
+                   {"max_fibre_stress_Pa", std::move(res.element_stress)},
+                   {"hoop_force_N", std::move(res.element_axial)},
+                   {"bending_moment_Nm", std::move(res.element_moment)}};
   return s;
 }
 
+namespace {
+
+nlohmann::json write_solid_table(const GearSystem& system, int r, const Vec& q,
+                                 const std::string& path) {
+  const FlexibleRing& ring = system.model().flexible_rings[r];
+  const SolidRim& rim = *ring.solid;
+  const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
+  const SolidRimResults res = solid_rim_results(system, r, q);
+  std::vector<double> node_stress(rim.mesh.nodes.size(), 0.0);  // the largest adjacent cell's
+  for (std::size_t e = 0; e < rim.cells.size(); ++e)
+    for (const int n : rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])].nodes)
+      node_stress[n] = std::max(node_stress[n], res.von_mises[e]);
+  output::CsvWriter csv(path, {"node", "x_m", "y_m", "theta_deg", "ux_m", "uy_m", "radial_m",
+                               "tangential_m", "von_mises_stress_Pa"});
+  for (int j = 0; j < static_cast<int>(rim.mesh.nodes.size()); ++j) {
+    const Vec3& p = rim.mesh.nodes[j];
+    const auto [ur, ut] = polar(rim, x, j);
+    csv.row({std::to_string(j)}, {p.x(), p.y(), angle_of(p) * 180 / kPi, x(2 * j), x(2 * j + 1), ur,
+                                  ut, node_stress[j]});
+  }
+  csv.close();
+  const RingPeaks pk = ring_peaks(system, r, q);
+  return {{"body", system.model().bodies[ring.body].name},
+          {"rim", "plane_stress"},
+          {"max_von_mises_stress_Pa", pk.stress},
+          {"max_von_mises_stress_angle_deg", pk.stress_angle * 180 / kPi},
+          {"max_radial_deflection_m", pk.radial},
+          {"max_radial_deflection_angle_deg", pk.radial_angle * 180 / kPi}};
+}
+
+}  // namespace
+
 nlohmann::json write_ring_table(const GearSystem& system, int r, const Vec& q,
                                 const std::string& path) {
+  if (system.model().flexible_rings[r].is_solid()) return write_solid_table(system, r, q, path);
   const RingNodeResults res = ring_node_results(system, r, q);
   output::CsvWriter csv(path, {"node", "theta_deg", "w_m", "u_m", "psi_rad", "hoop_force_N",
                                "bending_moment_Nm", "max_fibre_stress_Pa"});
@@ -81,6 +237,7 @@ nlohmann::json write_ring_table(const GearSystem& system, int r, const Vec& q,
   }
   csv.close();
   return {{"body", system.model().bodies[system.model().flexible_rings[r].body].name},
+          {"rim", "beam"},
           {"max_fibre_stress_Pa", res.stress[worst]},
           {"max_fibre_stress_angle_deg", res.theta[worst] * 180 / kPi},
           {"max_radial_deflection_m", std::abs(res.w[far])},

@@ -1,7 +1,8 @@
 #pragma once
-// What an FE ring does at a state q, node by node: its displacements in the polar frame and
-// the section forces and the largest fibre stress at the node (the two elements meeting
-// there: forces averaged, stress the larger), for tables, summaries and VTK.
+// What an FE ring does at a state q, for tables, summaries and VTK. A beam rim node by node:
+// its displacements in the polar frame and the section forces and the largest fibre stress at
+// the node (the two elements meeting there: forces averaged, stress the larger). A plane-stress
+// rim cell by cell: the centre's stresses, von Mises stress and strain-energy density.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -21,8 +22,28 @@ struct RingNodeResults {
   std::vector<double> element_energy_density, element_stress, element_axial, element_moment;
 };
 
-/// Results of FE ring r (index into model.flexible_rings) at q.
+/// Results of the beam rim of FE ring r (index into model.flexible_rings) at q.
 RingNodeResults ring_node_results(const GearSystem& system, int r, const Vec& q);
+
+/// Per cell of a plane-stress rim (the order of SolidRim::cells), at the cell centre.
+struct SolidRimResults {
+  std::vector<double> sigma_rr, sigma_tt, tau_rt;  ///< polar stresses [Pa]
+  std::vector<double> von_mises;                   ///< [Pa]
+  std::vector<double> energy_density;              ///< [J/m^3]
+};
+SolidRimResults solid_rim_results(const GearSystem& system, int r, const Vec& q);
+
+/// The rim's worst points at q: the largest stress (a beam: fibre stress at a node; a
+/// plane-stress rim: von Mises at a cell centre) and the largest radial displacement (beam
+/// nodes; a plane-stress rim's nodes), with their angles.
+struct RingPeaks {
+  double stress = 0, stress_angle = 0;  ///< [Pa, rad]
+  double radial = 0, radial_angle = 0;  ///< |u_r| [m, rad]
+};
+RingPeaks ring_peaks(const GearSystem& system, int r, const Vec& q);
+
+/// The summary's name of ring_peaks' stress: max_fibre_stress_Pa or max_von_mises_stress_Pa.
+const char* ring_stress_key(const FlexibleRing& ring);
 
 /// The rim of FE ring r as VtkSeries draws it, and its state at q.
 output::RingShape ring_shape(const GearSystem& system, int r);

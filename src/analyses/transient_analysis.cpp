@@ -219,7 +219,8 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
     periods.emplace_back(static_cast<int>(nm), w > 0 ? 2 * kPi / w : 0.0, s.skip);
   }
   std::vector<double> force_max(nm, -INFINITY);
-  // FE rings: the largest fibre stress and radial deflection after skip, at the output stride.
+  // FE rings: the largest stress (beam: fibre; plane stress: von Mises) and radial deflection
+  // after skip, at the output stride.
   const std::size_t nr = model.flexible_rings.size();
   std::vector<double> ring_stress_max(nr, 0.0), ring_deflection_max(nr, 0.0);
   std::vector<long> separated_steps(nm, 0);  // recorded instants with the mesh out of contact
@@ -242,11 +243,9 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
       for (std::size_t m = 0; m < nm; ++m) force_max[m] = std::max(force_max[m], ms.force[m]);
     if (step % s.output_stride == 0 && t >= s.skip)
       for (std::size_t r = 0; r < nr; ++r) {
-        const RingNodeResults res = ring_node_results(system, static_cast<int>(r), integ.u());
-        for (std::size_t j = 0; j < res.stress.size(); ++j) {
-          ring_stress_max[r] = std::max(ring_stress_max[r], res.stress[j]);
-          ring_deflection_max[r] = std::max(ring_deflection_max[r], std::abs(res.w[j]));
-        }
+        const RingPeaks pk = ring_peaks(system, static_cast<int>(r), integ.u());
+        ring_stress_max[r] = std::max(ring_stress_max[r], pk.stress);
+        ring_deflection_max[r] = std::max(ring_deflection_max[r], pk.radial);
       }
     if (step % s.output_stride == 0) {
       row.assign(1, t);
@@ -434,7 +433,7 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   j["static_mesh_force_N"] = f_static;
   for (std::size_t r = 0; r < nr; ++r)
     j["rings"].push_back({{"body", model.bodies[model.flexible_rings[r].body].name},
-                          {"max_fibre_stress_Pa", ring_stress_max[r]},
+                          {ring_stress_key(model.flexible_rings[r]), ring_stress_max[r]},
                           {"max_radial_deflection_m", ring_deflection_max[r]},
                           {"sampled_every_steps", s.output_stride}});
   nlohmann::json tables = {"transient_time_series.csv"};

@@ -10,6 +10,7 @@
 #include "assembly/point_motion.hpp"
 #include "assembly/ring_beam.hpp"
 #include "assembly/ring_contact.hpp"
+#include "assembly/solid_rim_elements.hpp"
 #include "assembly/timoshenko_beam.hpp"
 
 namespace hygear {
@@ -99,18 +100,30 @@ void Assembler::build_pattern() {
   for (const Element& e : els)
     for (int i : e.dofs)
       for (int j : e.dofs) t.emplace_back(i, j, 0.0);
-  // A mesh on an FE ring may sit on any element: its rigid-body DOFs with every ring DOF (the
-  // ring DOFs among themselves are the ring elements').
+  // A mesh on an FE ring may sit on any element: its rigid-body DOFs with every ring DOF it may
+  // reach (the ring DOFs among themselves are the ring elements').
   for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
     const int r = model_.flexible_ring_of(model_.meshes[m].body_a);
     if (r < 0) continue;
     const MeshCoupling mc0 =
         mesh_coupling(model_, dofs_, static_cast<int>(m), Configuration::initial(model_),
                       flank(static_cast<int>(m)));
-    const int first = dofs_.ring_first(r), count = model_.flexible_rings[r].dof_count();
-    for (int k = 0; k < mc0.lumped; ++k)
-      for (int j = first; j < first + count; ++j)
-        t.emplace_back(mc0.dofs[k], j, 0.0), t.emplace_back(j, mc0.dofs[k], 0.0);
+    const FlexibleRing& ring = model_.flexible_rings[r];
+    const int first = dofs_.ring_first(r), count = ring.dof_count();
+    if (!ring.is_solid()) {
+      for (int k = 0; k < mc0.lumped; ++k)
+        for (int j = first; j < first + count; ++j)
+          t.emplace_back(mc0.dofs[k], j, 0.0), t.emplace_back(j, mc0.dofs[k], 0.0);
+      continue;
+    }
+    // A plane-stress rim: the contact reaches only flank nodes, two flank patches at a time,
+    // which no cell holds together.
+    for (const std::vector<int>& block : solid_contact_blocks(*ring.solid, first))
+      for (int i : block) {
+        for (int k = 0; k < mc0.lumped; ++k)
+          t.emplace_back(mc0.dofs[k], i, 0.0), t.emplace_back(i, mc0.dofs[k], 0.0);
+        for (int j : block) t.emplace_back(i, j, 0.0);
+      }
   }
   pattern_.resize(n, n);
   pattern_.setFromTriplets(t.begin(), t.end());
@@ -286,6 +299,10 @@ void Assembler::add_ring_elements(std::vector<Element>& out) const {
       el.m = Mat::Identity(m, m);
       el.c = b.damping;
       out.push_back(std::move(el));
+      continue;
+    }
+    if (ring.is_solid()) {
+      add_solid_rim_elements(ring, static_cast<int>(r), first, body, out);
       continue;
     }
     auto add = [&](ElementKind kind, std::string name, const int(&local)[6], const Mat6& k,

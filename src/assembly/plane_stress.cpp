@@ -23,16 +23,42 @@ Eigen::Matrix<double, 2, 4> shape_derivatives(double xi, double eta) {
   return d;
 }
 
+Eigen::Matrix3d elasticity(const PlaneStressMaterial& m) {
+  const double E = m.youngs_modulus, nu = m.poisson_ratio;
+  Eigen::Matrix3d D;
+  D << 1, nu, 0, nu, 1, 0, 0, 0, (1 - nu) / 2;
+  return E / (1 - nu * nu) * D;
+}
+
 }  // namespace
+
+double PlaneStressPoint::von_mises() const {
+  const double sx = stress(0), sy = stress(1), t = stress(2);
+  return std::sqrt(sx * sx - sx * sy + sy * sy + 3 * t * t);
+}
+
+PlaneStressPoint plane_stress_centre(const Eigen::Matrix<double, 4, 2>& x,
+                                     const PlaneStressMaterial& material,
+                                     const Eigen::Matrix<double, 8, 1>& u) {
+  const Eigen::Matrix<double, 2, 4> dN = shape_derivatives(0, 0);
+  const Eigen::Matrix<double, 2, 4> dNx = (dN * x).inverse() * dN;
+  PlaneStressPoint p;
+  p.strain.setZero();
+  for (int i = 0; i < 4; ++i) {
+    p.strain(0) += dNx(0, i) * u(2 * i);
+    p.strain(1) += dNx(1, i) * u(2 * i + 1);
+    p.strain(2) += dNx(1, i) * u(2 * i) + dNx(0, i) * u(2 * i + 1);
+  }
+  p.stress = elasticity(material) * p.strain;
+  return p;
+}
 
 QuadMatrices plane_stress_quad(const Eigen::Matrix<double, 4, 2>& x, const PlaneStressMaterial& m) {
   if (!(m.youngs_modulus > 0) || !(m.thickness > 0) || !(m.density >= 0) ||
       !(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
     throw std::invalid_argument("plane_stress_quad: invalid material");
-  const double E = m.youngs_modulus, nu = m.poisson_ratio, t = m.thickness;
-  Eigen::Matrix3d D;
-  D << 1, nu, 0, nu, 1, 0, 0, 0, (1 - nu) / 2;
-  D *= E / (1 - nu * nu);
+  const double t = m.thickness;
+  const Eigen::Matrix3d D = elasticity(m);
   const Mat2 J0 = shape_derivatives(0, 0) * x;
   const double det0 = J0.determinant();
   if (!(det0 > 0)) throw std::invalid_argument("plane_stress_quad: inverted element");

@@ -30,6 +30,18 @@ struct QuadMatrices {
 QuadMatrices plane_stress_quad(const Eigen::Matrix<double, 4, 2>& x,
                                const PlaneStressMaterial& material);
 
+/// Strain and stress at the element's centre for its corner displacements u (x1, y1, ...): the
+/// bilinear part alone, the incompatible modes' derivatives vanishing there.
+struct PlaneStressPoint {
+  Eigen::Vector3d strain;  ///< eps_xx, eps_yy, gamma_xy [-]
+  Eigen::Vector3d stress;  ///< sigma_xx, sigma_yy, tau_xy [Pa]
+  double von_mises() const;
+  double energy_density() const { return 0.5 * strain.dot(stress); }  ///< [J/m^3]
+};
+PlaneStressPoint plane_stress_centre(const Eigen::Matrix<double, 4, 2>& x,
+                                     const PlaneStressMaterial& material,
+                                     const Eigen::Matrix<double, 8, 1>& u);
+
 /// K and M of the given cells of a 2-D mesh (4-node quadrangles; others are refused with
 /// std::invalid_argument naming the cell).
 SolidMatrices plane_stress_matrices(const SolidMesh& mesh, const std::vector<int>& cells,

@@ -1,10 +1,12 @@
 #include "assembly/ring_contact.hpp"
 
 #include "assembly/ring_beam.hpp"
+#include "assembly/solid_rim_elements.hpp"
 
 namespace hygear {
 
 int ring_contact_size(const FlexibleRing& ring) {
+  if (ring.is_solid()) return solid_contact_size(*ring.solid);
   return ring.reduced() ? ring.retained_modes : 6;
 }
 
@@ -13,6 +15,14 @@ void update_ring_contact(const Model& model, const DofMap& dofs, int mesh, doubl
   const GearMesh& m = model.meshes[mesh];
   const int r = model.flexible_ring_of(m.body_a);
   const FlexibleRing& ring = model.flexible_rings[r];
+  if (ring.is_solid()) {  // the flank patches either side of the contact; no bubble
+    const int size = static_cast<int>(mc.dofs.size()) - mc.lumped;
+    mc.ring_element = solid_contact_row(*ring.solid, theta, m.radius_a, mc.normal.x(),
+                                        mc.normal.y(), dofs.ring_first(r), size,
+                                        mc.dofs.data() + mc.lumped, mc.g.data() + mc.lumped);
+    mc.series_compliance = 0;
+    return;
+  }
   const RingPoint p = ring_point(ring.mesh, theta);
   const double nx = mc.normal.x(), ny = mc.normal.y();
   const Eigen::Matrix<double, 6, 1> row = ring_contact_row(p, m.radius_a, nx, ny);

@@ -4,7 +4,8 @@
 // carrier turns. Its six DOFs are those of the element under it and its row is
 // ring_contact_row at the mesh's pitch point (the ring's working pitch radius) along the
 // in-plane part of the mesh normal; the element's bubble compliance along the same load goes in
-// series with the mesh spring (doc/theory.md §14).
+// series with the mesh spring (doc/theory.md §14). On a plane-stress rim the contact takes the
+// two flank patches either side of it (solid_rim_elements.hpp).
 #include "assembly/mesh_coupling.hpp"
 
 namespace hygear {

@@ -1,11 +1,14 @@
 // flexible_rings: FE rims for ring bodies (issue 10), used when model.ring is "fe". Geometry
 // defaults come from the planetary stage whose ring the body is (tooth data, face width).
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/log.hpp"
 #include "io/case_builder.hpp"
+#include "io/gmsh_reader.hpp"
 
 namespace hygear::io {
 
@@ -100,6 +103,63 @@ void read_supports(YamlMap& m, FlexibleRing& ring, double outer_radius) {
   }
 }
 
+// A beam rim: its section, element count and options.
+void read_beam_rim(YamlMap& m, const CaseBuilder& b, double face_width, FlexibleRing& ring,
+                   double& outer_radius) {
+  read_section(m, b, ring.body, face_width, b.density, ring, outer_radius);
+  const int teeth = b.model.bodies[ring.body].teeth;
+  ring.mesh.elements = m.integer("elements", default_elements(teeth), 3, 1000000);
+  ring.mesh.first_node_angle = deg2rad(m.number("first_node_angle_deg", 0, Sign::Any, "deg"));
+  if (teeth > 0 && (ring.mesh.elements % teeth == 0 || teeth % ring.mesh.elements == 0))
+    log::warn(m.path() + ".elements: " + std::to_string(ring.mesh.elements) +
+              " elements align with the ring's " + std::to_string(teeth) +
+              " teeth: element crossings will beat with the tooth passes");
+  ring.bubble = m.boolean("bubble", true);
+  if (auto red = m.map("reduction")) {
+    ring.retained_modes = red->integer("modes", 0, 0, 100000);
+    ring.frequency_limit_hz = red->number("frequency_limit_hz", 0, Sign::NonNegative, "Hz");
+    red->done();
+  }
+}
+
+// A plane-stress rim (key `mesh`): the toothed ring's gmsh mesh, its material and face width.
+void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, FlexibleRing& ring,
+                    double& outer_radius) {
+  auto rim = std::make_shared<SolidRim>();
+  std::filesystem::path file(m.required_text("mesh"));
+  if (file.is_relative()) file = std::filesystem::path(b.model.source_file).parent_path() / file;
+  GmshRequirements req;
+  req.dimension = 2;
+  req.groups = {{"rim", 2}, {"flanks", 1}, {"outer", 1}};
+  if (auto sp = m.map("supports"); sp && sp->has("count")) req.groups.push_back({"supports", 1});
+  rim->mesh = read_gmsh(file.string(), req);
+  rim->youngs_modulus = m.number("youngs_modulus", 2.06e11, Sign::Positive, "Pa");
+  rim->poisson_ratio = m.bounded("poisson_ratio", 0.3, 0.0, 0.499, "-");
+  rim->density = m.number("density", b.density, Sign::Positive, "kg/m^3");
+  rim->thickness = m.number("face_width", face_width, Sign::Positive, "m");
+  if (!(rim->thickness > 0)) m.fail("face_width", "give the rim's face width (or the stage's)");
+  rim->cells = rim->mesh.group("rim")->cells;
+  for (const int c : rim->cells)
+    if (rim->mesh.cells[c].type != CellType::Quad4)
+      m.fail("mesh", file.string() + ": group 'rim': element " +
+                         std::to_string(rim->mesh.cells[c].tag) + " is a " +
+                         cell_name(rim->mesh.cells[c].type) +
+                         "; plane-stress rims are 4-node quadrangles (meshes/make_ring_mesh.py)");
+  try {
+    prepare_solid_rim(*rim);
+  } catch (const std::invalid_argument& e) {
+    m.fail("mesh", file.string() + ": " + e.what());
+  }
+  const int teeth = b.model.bodies[ring.body].teeth;
+  const int spaces = static_cast<int>(rim->flanks[0].size());
+  if (teeth > 0 && spaces != teeth)
+    m.fail("mesh", file.string() + ": the mesh has " + std::to_string(spaces) +
+                       " tooth spaces, the ring gear " + std::to_string(teeth) + " teeth");
+  outer_radius = rim->outer_radius;
+  ring.mesh.radius = rim->outer_radius;  // for summaries; the contact uses the flanks
+  ring.solid = std::move(rim);
+}
+
 }  // namespace
 
 void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
@@ -117,19 +177,21 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
       m.fail("body", "'" + body.name + "' is a " + body_role_name(body.role) + ", not a ring gear");
     const std::optional<GearBlank>& blank = b.specs[ring.body].blank;
     double outer = 0;
-    read_section(m, b, ring.body, blank ? blank->face_width : 0.0, b.density, ring, outer);
-    const int teeth = body.teeth;
-    ring.mesh.elements = m.integer("elements", default_elements(teeth), 3, 1000000);
-    ring.mesh.first_node_angle = deg2rad(m.number("first_node_angle_deg", 0, Sign::Any, "deg"));
-    if (teeth > 0 && (ring.mesh.elements % teeth == 0 || teeth % ring.mesh.elements == 0))
-      log::warn(m.path() + ".elements: " + std::to_string(ring.mesh.elements) +
-                " elements align with the ring's " + std::to_string(teeth) +
-                " teeth: element crossings will beat with the tooth passes");
-    ring.bubble = m.boolean("bubble", true);
-    if (auto red = m.map("reduction")) {
-      ring.retained_modes = red->integer("modes", 0, 0, 100000);
-      ring.frequency_limit_hz = red->number("frequency_limit_hz", 0, Sign::NonNegative, "Hz");
-      red->done();
+    // rim: beam (the Timoshenko circle) or plane_stress (the mesh); a block may describe both.
+    const bool beam_given = m.present("rim_thickness") || m.present("section");
+    const bool solid = m.choice("rim", beam_given || !m.present("mesh") ? "beam" : "plane_stress",
+                                {"beam", "plane_stress"}) == "plane_stress";
+    const double face = blank ? blank->face_width : 0.0;
+    if (solid) {
+      if (beam_given) {  // checked, not used
+        FlexibleRing unused = ring;
+        double r = 0;
+        read_beam_rim(m, b, face, unused, r);
+      }
+      read_solid_rim(m, b, face, ring, outer);
+    } else {
+      read_beam_rim(m, b, face, ring, outer);
+      m.text("mesh", "");  // the plane-stress alternative, not used
     }
     read_supports(m, ring, outer);
     m.done();

@@ -57,7 +57,13 @@ struct UmfpackSolver::Impl {
   mutable std::vector<int> wi;    ///< umfpack_di_wsolve workspace (n)
   mutable std::vector<double> w;  ///< umfpack_di_wsolve workspace (5 n with refinement)
 
-  Impl() { umfpack_di_defaults(control); }
+  // Gear-model matrices are structurally symmetric (stiffness, damping, the gyroscopic terms'
+  // skew pattern): the symmetric strategy (AMD on A + A^T, diagonal pivots preferred) keeps the
+  // fill of FE rims low where the automatic choice may fall back to COLAMD.
+  Impl() {
+    umfpack_di_defaults(control);
+    control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+  }
   ~Impl() {
     free_numeric();
     if (symbolic) umfpack_di_free_symbolic(&symbolic);

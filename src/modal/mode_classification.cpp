@@ -1,6 +1,7 @@
 #include "modal/mode_classification.hpp"
 
 #include <cmath>
+#include <complex>
 
 namespace hygear {
 
@@ -38,10 +39,52 @@ struct Energies {
 // cyclic symmetry (Wu & Parker 2008, elastic ring): n = 0 (mod N) moves like a rotation of the
 // ring, n = +-1 (mod N) like a translation; other harmonics are neither (planet and ring
 // modes). A rigid ring's rotation is n = 0, its translation n = 1.
-void add_ring(const Model& model, const DofMap& dofs, int r, const Vec& phi, Energies& e) {
+//
+// A plane-stress rim's nodes are not evenly spaced: its harmonics are the mass-weighted sums
+// X_n = sum_j m_j x_j e^(-i n theta_j) of the radial and tangential displacements, energy
+// |X_n|^2 / sum m_j for |n| <= the node count of the densest circle (Parseval on an even
+// circle); what they miss (variation through the rim depth) is central but neither family.
+void add_solid_ring(const FlexibleRing& ring, int first, int planets, const Vec& phi,
+                    const Vec& mdiag, Energies& e) {
+  const std::vector<Vec3>& x = ring.solid->mesh.nodes;
+  const int count = static_cast<int>(x.size());
+  const int top = static_cast<int>(ring.solid->outer.nodes.size()) / 2;
+  double mass = 0;
+  std::vector<double> theta(count), xr(count), xt(count), m(count);
+  for (int j = 0; j < count; ++j) {
+    theta[j] = std::atan2(x[j].y(), x[j].x());
+    const double c = std::cos(theta[j]), s = std::sin(theta[j]);
+    const double ux = phi(first + 2 * j), uy = phi(first + 2 * j + 1);
+    xr[j] = c * ux + s * uy, xt[j] = -s * ux + c * uy;
+    m[j] = mdiag(first + 2 * j), mass += m[j];
+    const double energy = m[j] * (ux * ux + uy * uy);
+    e.total += energy, e.central += energy;
+  }
+  // X_n for n = 0..top by powers of e^(-i theta_j); X_-n is its conjugate (real x).
+  std::vector<std::complex<double>> X(2 * (top + 1), 0.0);
+  for (int j = 0; j < count; ++j) {
+    const std::complex<double> step = std::polar(1.0, -theta[j]);
+    std::complex<double> power = 1.0;
+    for (int n = 0; n <= top; ++n, power *= step) {
+      X[2 * n] += m[j] * xr[j] * power;
+      X[2 * n + 1] += m[j] * xt[j] * power;
+    }
+  }
+  for (int n = -top; n <= top; ++n) {
+    const int k = std::abs(n);
+    const double energy = (std::norm(X[2 * k]) + std::norm(X[2 * k + 1])) / mass;
+    const int c = ((n % planets) + planets) % planets;
+    if (c == 0) e.rotation += energy;
+    if (c == 1 % planets || c == planets - 1) e.translation += energy;
+  }
+}
+
+void add_ring(const Model& model, const DofMap& dofs, int r, const Vec& phi, const Vec& mdiag,
+              Energies& e) {
   const FlexibleRing& ring = model.flexible_rings[r];
   const int nodes = ring.mesh.elements, first = dofs.ring_first(r);
   const int planets = model.stages.empty() ? 1 : static_cast<int>(model.stages[0].planets.size());
+  if (ring.is_solid()) return add_solid_ring(ring, first, planets, phi, mdiag, e);
   const Vec nodal = ring_nodal_displacements(ring, first, phi);
   // Mass weights per node: the rim's rho A L and rho I L (lumped; a reduced ring has no nodal
   // mass diagonal).
@@ -84,7 +127,7 @@ Energies mode_energies(const Model& model, const DofMap& dofs, const Vec& phi, c
     if (a == Axis::RZ) e.rotation += x;  // axial motion and tilts may join either family
   }
   for (std::size_t r = 0; r < model.flexible_rings.size(); ++r)
-    add_ring(model, dofs, static_cast<int>(r), phi, e);
+    add_ring(model, dofs, static_cast<int>(r), phi, mdiag, e);
   return e;
 }
 

@@ -29,10 +29,11 @@ DofMap::DofMap(const Model& model) : axes_(active_axes(model.dof_set)) {
     const FlexibleRing& ring = model.flexible_rings[r];
     ring_first_.push_back(size());
     reduced_.push_back(ring.reduced());
+    solid_.push_back(ring.is_solid());
     for (int i = 0; i < ring.dof_count(); ++i) {
       static const Axis polar[3] = {Axis::X, Axis::Y, Axis::RZ};
       body_of_.push_back(ring.body);
-      axis_of_.push_back(ring.reduced() ? Axis::X : polar[i % 3]);
+      axis_of_.push_back(ring.reduced() ? Axis::X : ring.is_solid() ? polar[i % 2] : polar[i % 3]);
       ring_of_.push_back(static_cast<int>(r));
     }
   }
@@ -55,6 +56,10 @@ std::string DofMap::coordinate(int dof) const {
   if (reduced_[r]) {
     std::snprintf(node, sizeof node, "mode%03d", local + 1);
     return node;
+  }
+  if (solid_[r]) {  // a plane-stress rim: x, y of mesh node n (0-based)
+    std::snprintf(node, sizeof node, "n%05d.", local / 2);
+    return node + std::string(local % 2 ? "y" : "x");
   }
   std::snprintf(node, sizeof node, "n%03d.", local / 3);
   static const char* names[] = {"w", "u", "psi"};

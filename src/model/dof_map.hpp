@@ -45,6 +45,7 @@ class DofMap {
   std::vector<Axis> axis_of_;
   std::vector<int> ring_first_, ring_of_;
   std::vector<bool> reduced_;  ///< per ring: modal coordinates (named mode001, ...)
+  std::vector<bool> solid_;    ///< per ring: a plane-stress rim (x, y per node)
   int lumped_ = 0;
 };
 

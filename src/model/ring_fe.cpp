@@ -4,7 +4,7 @@ namespace hygear {
 
 Vec ring_nodal_displacements(const FlexibleRing& ring, int first, const Vec& q) {
   if (ring.reduced()) return ring.basis->modes * q.segment(first, ring.retained_modes);
-  return q.segment(first, 3 * ring.mesh.elements);
+  return q.segment(first, ring.dof_count());
 }
 
 }  // namespace hygear

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "model/solid_rim.hpp"
 
 namespace hygear {
 
@@ -67,6 +68,8 @@ struct RingBasis {
 
 /// The FE ring that replaces the in-plane motion (x, y, rz) of a ring body when the model
 /// uses `model.ring: fe`. The body keeps its out-of-plane axes (z, tilts) as a rigid body.
+/// The rim is the beam circle `mesh`, or, when `solid` is set, a plane-stress mesh of the
+/// toothed ring (solid_rim.hpp; then `mesh` only carries the radius for summaries).
 struct FlexibleRing {
   int body = -1;  ///< the ring body it replaces in-plane
   RingMesh mesh;
@@ -80,14 +83,21 @@ struct FlexibleRing {
   /// the highest retained ring mode).
   double frequency_limit_hz = 0;
   std::shared_ptr<const RingBasis> basis;  ///< set when retained_modes > 0
+  std::shared_ptr<const SolidRim> solid;   ///< set for a plane-stress rim
 
   bool reduced() const { return retained_modes > 0; }
-  /// DOFs the ring adds to the model: 3 per node, or one per retained mode.
-  int dof_count() const { return reduced() ? retained_modes : 3 * mesh.elements; }
+  bool is_solid() const { return solid != nullptr; }
+  /// DOFs the ring adds to the model: 3 per beam node, 2 per solid node, or one per retained
+  /// mode.
+  int dof_count() const {
+    if (reduced()) return retained_modes;
+    return solid ? solid->dof_count() : 3 * mesh.elements;
+  }
 };
 
-/// The ring's nodal displacements (3 N: w, u, psi per node) in the global vector q whose ring
-/// block starts at first: the block itself, or modes eta for a reduced ring.
+/// The ring's nodal displacements in the global vector q whose ring block starts at first (a
+/// beam rim: 3 N, w, u, psi per node; a solid rim: x, y per node): the block itself, or modes
+/// eta for a reduced ring.
 Vec ring_nodal_displacements(const FlexibleRing& ring, int first, const Vec& q);
 
 /// Cowper's shear factors (J. Appl. Mech. 33 (1966) 335, Table 1).

@@ -213,9 +213,14 @@ VtkSeries::VtkSeries(std::string dir, std::string basename, std::vector<BodyShap
   m.basename = std::move(basename);
   m.bodies = std::move(bodies);
   m.meshes = std::move(meshes);
-  for (const RingShape& r : rings)
-    if (r.theta.size() < 3 || !(r.radius > 0) || !(r.depth >= 0) || r.depth >= 2 * r.radius)
-      throw std::invalid_argument("VTK output: ring '" + r.name + "' has an invalid shape");
+  for (const RingShape& r : rings) {
+    bool valid = r.points.size() >= 3 && !r.quads.empty();
+    for (const std::array<int, 4>& q : r.quads)
+      for (const int p : q) valid &= p >= 0 && p < static_cast<int>(r.points.size());
+    if (!valid)
+      throw std::invalid_argument("VTK output: ring '" + r.name +
+                                  "' has an invalid shape (points, quadrangles)");
+  }
   m.rings = std::move(rings);
   m.scale = displacement_scale;
   for (const BodyShape& b : m.bodies) m.outlines.push_back(body_outline(b));
@@ -344,47 +349,36 @@ vtkNew<vtkPolyData> VtkSeries::Impl::build(double time, const std::vector<BodySt
 
 vtkNew<vtkUnstructuredGrid> VtkSeries::Impl::build_ring(double time, const RingShape& shape,
                                                         const RingState& st) const {
-  const vtkIdType n = static_cast<vtkIdType>(shape.theta.size());
+  const vtkIdType n = static_cast<vtkIdType>(shape.points.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(2 * n);
-  auto disp = vec3_array("displacement_m", 2 * n);
-  auto rot = vec3_array("rotation_rad", 2 * n);
+  points->SetNumberOfPoints(n);
+  auto disp = vec3_array("displacement_m", n);
   for (vtkIdType j = 0; j < n; ++j) {
-    const double c = std::cos(shape.theta[j]), s = std::sin(shape.theta[j]);
-    for (int side = 0; side < 2; ++side) {  // inner, outer fibre: the section carries them
-      const double offset = (side ? 0.5 : -0.5) * shape.depth;
-      const double ur = st.w[j], ut = st.u[j] + st.psi[j] * offset;
-      const Vec3 d(ur * c - ut * s, ur * s + ut * c, 0.0);
-      const double r = shape.radius + offset;
-      const Vec3 x = Vec3(r * c, r * s, 0.0) + scale * d;
-      points->SetPoint(2 * j + side, x.data());
-      disp->SetTypedTuple(2 * j + side, d.data());
-      const Vec3 w(0, 0, st.psi[j]);
-      rot->SetTypedTuple(2 * j + side, w.data());
-    }
+    const Vec3 x = shape.points[j] + scale * st.displacement[j];
+    points->SetPoint(j, x.data());
+    disp->SetTypedTuple(j, st.displacement[j].data());
   }
   vtkNew<vtkUnstructuredGrid> grid;
   grid->SetPoints(points);
-  grid->Allocate(n);
-  auto cell_array = [&](const char* name, const std::vector<double>& v) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfTuples(n);
-    for (vtkIdType e = 0; e < n; ++e) a->SetValue(e, v[e]);
-    grid->GetCellData()->AddArray(a);
-  };
-  for (vtkIdType e = 0; e < n; ++e) {
-    const vtkIdType a = e, b = (e + 1) % n;
-    const vtkIdType quad[4] = {2 * a, 2 * b, 2 * b + 1, 2 * a + 1};
-    grid->InsertNextCell(VTK_QUAD, 4, quad);
+  grid->Allocate(static_cast<vtkIdType>(shape.quads.size()));
+  for (const std::array<int, 4>& q : shape.quads) {
+    const vtkIdType ids[4] = {q[0], q[1], q[2], q[3]};
+    grid->InsertNextCell(VTK_QUAD, 4, ids);
   }
-  cell_array("strain_energy_density_J_per_m3", st.energy_density);
-  cell_array("max_fibre_stress_Pa", st.stress);
-  cell_array("hoop_force_N", st.hoop_force);
-  cell_array("bending_moment_Nm", st.moment);
   grid->GetPointData()->AddArray(disp);
-  grid->GetPointData()->AddArray(rot);
+  for (const PointVectors& v : st.point_vectors) {
+    auto a = vec3_array(v.name.c_str(), n);
+    for (vtkIdType j = 0; j < n; ++j) a->SetTypedTuple(j, v.values[j].data());
+    grid->GetPointData()->AddArray(a);
+  }
+  for (const CellValues& v : st.cell_values) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(v.name.c_str());
+    a->SetNumberOfTuples(static_cast<vtkIdType>(v.values.size()));
+    for (std::size_t e = 0; e < v.values.size(); ++e) a->SetValue(e, v.values[e]);
+    grid->GetCellData()->AddArray(a);
+  }
   vtkNew<vtkDoubleArray> t;
   t->SetName("TIME");
   t->InsertNextValue(time);
@@ -405,13 +399,15 @@ void VtkSeries::write(double time, const std::vector<BodyState>& bodies,
     throw std::invalid_argument("VTK output: " + std::to_string(rings.size()) +
                                 " ring states for " + std::to_string(m.rings.size()) + " rings");
   for (std::size_t r = 0; r < rings.size(); ++r) {
-    const std::size_t n = m.rings[r].theta.size();
+    const std::size_t n = m.rings[r].points.size(), cells = m.rings[r].quads.size();
     const RingState& st = rings[r];
-    if (st.w.size() != n || st.u.size() != n || st.psi.size() != n ||
-        st.energy_density.size() != n || st.stress.size() != n || st.hoop_force.size() != n ||
-        st.moment.size() != n)
+    bool fits = st.displacement.size() == n;
+    for (const PointVectors& v : st.point_vectors) fits &= v.values.size() == n;
+    for (const CellValues& v : st.cell_values) fits &= v.values.size() == cells;
+    if (!fits)
       throw std::invalid_argument("VTK output: ring '" + m.rings[r].name +
-                                  "': state sizes differ from its " + std::to_string(n) + " nodes");
+                                  "': state sizes differ from its " + std::to_string(n) +
+                                  " points and " + std::to_string(cells) + " cells");
   }
   if (!std::isfinite(time)) throw std::invalid_argument("VTK output: time is not finite");
   if (m.steps > 0 && !(time > m.last_time))

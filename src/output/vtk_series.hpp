@@ -9,6 +9,7 @@
 // per ring, an UnstructuredGrid of the rim (a quad per beam element across the rim's depth),
 // drawn by the same convention as the bodies: nominal geometry + scale x displacement_m, the
 // arrays true values (scale 0: the undeformed geometry, for Warp By Vector on every block).
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,18 +42,31 @@ struct MeshLink {
   int body_a = -1, body_b = -1;  ///< indices into the body list
 };
 
-/// An FE rim: nodes at theta_j on the neutral radius, drawn from radius - depth / 2 to
-/// radius + depth / 2.
+/// An FE rim as a grid of quadrangles on its undeformed geometry (a beam rim: its inner and
+/// outer fibres; a plane-stress rim: its mesh).
 struct RingShape {
   std::string name;
-  double radius = 0, depth = 0;  ///< [m]
-  std::vector<double> theta;     ///< node angles [rad]
+  std::vector<Vec3> points;               ///< [m]
+  std::vector<std::array<int, 4>> quads;  ///< point indices, counter-clockwise
 };
 
-/// A rim's state: per node w, u, psi (polar frame) and per element cell fields.
+/// Named per-point vectors or per-cell values of a rim's state.
+struct PointVectors {
+  std::string name;
+  std::vector<Vec3> values;
+};
+struct CellValues {
+  std::string name;
+  std::vector<double> values;
+};
+
+/// A rim's state: the displacement of every point (the bodies' convention: drawn at nominal +
+/// scale x displacement, written unscaled as displacement_m), further point vectors (e.g. the
+/// beam section's rotation) and cell values (energy density, stresses).
 struct RingState {
-  std::vector<double> w, u, psi;                                   ///< [m, m, rad]
-  std::vector<double> energy_density, stress, hoop_force, moment;  ///< per element
+  std::vector<Vec3> displacement;  ///< [m]
+  std::vector<PointVectors> point_vectors;
+  std::vector<CellValues> cell_values;
 };
 
 class VtkSeries {

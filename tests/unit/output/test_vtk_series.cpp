@@ -562,18 +562,27 @@ TEST_CASE("VtkSeries with an FE ring: a .vtm of the bodies and the rim, one conv
           "[output][vtk]") {
   const TempDir tmp("ring");
   const fs::path& dir = tmp.path;
+  // A rim of n quadrangles between radii 0.48 and 0.52 (points 2 j inner, 2 j + 1 outer).
   hygear::output::RingShape rim;
   rim.name = "ring";
-  rim.radius = 0.5, rim.depth = 0.04;
   const int n = 12;
-  for (int j = 0; j < n; ++j) rim.theta.push_back(2 * kPi * j / n);
+  for (int j = 0; j < n; ++j)
+    for (const double r : {0.48, 0.52})
+      rim.points.emplace_back(r * std::cos(2 * kPi * j / n), r * std::sin(2 * kPi * j / n), 0);
+  for (int e = 0; e < n; ++e)
+    rim.quads.push_back({2 * e, 2 * ((e + 1) % n), 2 * ((e + 1) % n) + 1, 2 * e + 1});
   const double scale = 20;
   VtkSeries series(dir.string(), "r", three_bodies(), two_meshes(), scale, {rim});
   hygear::output::RingState st;
-  for (int j = 0; j < n; ++j) {
-    st.w.push_back(1e-5 * j), st.u.push_back(-2e-6 * j), st.psi.push_back(3e-5 * (j % 3));
-    st.energy_density.push_back(10.0 * j), st.stress.push_back(1e6 * j);
-    st.hoop_force.push_back(-5.0 * j), st.moment.push_back(2.0 * j);
+  hygear::output::PointVectors rotation{"rotation_rad", {}};
+  for (int p = 0; p < 2 * n; ++p) {
+    st.displacement.emplace_back(1e-5 * p, -2e-6 * p, 0);
+    rotation.values.emplace_back(0, 0, 3e-5 * (p % 3));
+  }
+  st.point_vectors.push_back(rotation);
+  for (const char* name : {"strain_energy_density_J_per_m3", "max_fibre_stress_Pa"}) {
+    st.cell_values.push_back({name, {}});
+    for (int e = 0; e < n; ++e) st.cell_values.back().values.push_back(1e6 * e);
   }
   series.write(0.25, states(1), forces(1), {st});
   REQUIRE(fs::exists(dir / "r_000000.vtm"));
@@ -591,31 +600,31 @@ TEST_CASE("VtkSeries with an FE ring: a .vtm of the bodies and the rim, one conv
   CHECK(grid->GetNumberOfPoints() == 2 * n);
   CHECK(grid->GetNumberOfCells() == n);
   vtkDataArray* disp = grid->GetPointData()->GetArray("displacement_m");
+  vtkDataArray* rot = grid->GetPointData()->GetArray("rotation_rad");
   REQUIRE(disp != nullptr);
-  for (int j = 0; j < n; ++j)
-    for (int side = 0; side < 2; ++side) {
-      // A point of the section at offset s from the centre line: w e_r + (u + psi s) e_t.
-      const double s = (side ? 0.02 : -0.02), c = std::cos(rim.theta[j]),
-                   sn = std::sin(rim.theta[j]);
-      const double ut = st.u[j] + st.psi[j] * s;
-      const Vec3 d(st.w[j] * c - ut * sn, st.w[j] * sn + ut * c, 0);
-      const vtkIdType p = 2 * j + side;
-      CHECK((tuple3(disp, p) - d).norm() <= 1e-18);
-      double x[3];
-      grid->GetPoint(p, x);  // nominal + scale x displacement, as the bodies
-      const Vec3 nominal((0.5 + s) * c, (0.5 + s) * sn, 0);
-      CHECK((Vec3(x[0], x[1], x[2]) - (nominal + scale * d)).norm() <= 1e-12);
-    }
-  for (const char* name : {"strain_energy_density_J_per_m3", "max_fibre_stress_Pa", "hoop_force_N",
-                           "bending_moment_Nm"}) {
+  REQUIRE(rot != nullptr);
+  for (int p = 0; p < 2 * n; ++p) {
+    CHECK((tuple3(disp, p) - st.displacement[p]).norm() <= 1e-18);
+    CHECK((tuple3(rot, p) - rotation.values[p]).norm() <= 1e-18);
+    double x[3];
+    grid->GetPoint(p, x);  // nominal + scale x displacement, as the bodies
+    CHECK((Vec3(x[0], x[1], x[2]) - (rim.points[p] + scale * st.displacement[p])).norm() <= 1e-12);
+  }
+  for (const char* name : {"strain_energy_density_J_per_m3", "max_fibre_stress_Pa"}) {
     INFO(name);
     vtkDataArray* a = grid->GetCellData()->GetArray(name);
     REQUIRE(a != nullptr);
     CHECK(a->GetNumberOfTuples() == n);
   }
   CHECK(grid->GetCellData()->GetArray("max_fibre_stress_Pa")->GetTuple1(5) == 5e6);
+  // A shape whose quadrangles name missing points is refused.
+  hygear::output::RingShape bad = rim;
+  bad.quads[3][2] = 2 * n;
+  CHECK_THROWS_AS(
+      VtkSeries((dir / "bad").string(), "r", three_bodies(), two_meshes(), scale, {bad}),
+      std::invalid_argument);
   // A state that does not fit the rim is refused, and nothing is listed for it.
-  st.w.pop_back();
+  st.cell_values[1].values.pop_back();
   CHECK_THROWS_AS(series.write(0.5, states(1), forces(1), {st}), std::invalid_argument);
   CHECK(series.steps_written() == 1);
 }

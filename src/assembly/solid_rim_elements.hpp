@@ -1,0 +1,52 @@
+#pragma once
+// The plane-stress rim of an FE ring (model/solid_rim.hpp) as elements of the global model
+// and its side of a moving ring-planet mesh (doc/theory.md §14, "Solid rims").
+//
+// Elements: one QM6 quadrilateral per cell of the `rim` group (plane_stress.hpp, thickness the
+// face width); a discrete support k (angle theta_k) acts on the nodes of the `supports` group
+// nearest theta_k, its radial and tangential springs and dampers shared by the nodes' lengths of
+// the group (consistent weights of a uniform traction); the foundation acts on the `outer`
+// group, per unit length of that surface.
+//
+// Contact: a planet at angle theta meshes on the flanks facing the mesh normal n (the side
+// s = sign(n . e_theta)), at the pitch point c = r_P e_r(theta). Each flank patch moves at c as
+// the weighted rigid-body fit of its nodes (consistent weights w_i of a uniform flank load,
+// centre x_f = sum w_i x_i, spread J = sum w_i |x_i - x_f|^2):
+//   d_f(c) = sum w_i u_i + omega_f z x (c - x_f),  omega_f = sum w_i (z x (x_i - x_f)) . u_i / J,
+// exact for a rigid rim (a very stiff rim reproduces the rigid ring). With the patches of that
+// side sorted by angle, theta_j <= theta < theta_{j+1}, the contact is shared between the two,
+//   delta_ring = n . [(1 - t) d_j(c) + t d_{j+1}(c)],  t = (theta - theta_j) / (theta_{j+1} -
+// theta_j), so the mesh force spreads over the two flanks nearest the contact, never one node.
+#include <string>
+#include <vector>
+
+#include "assembly/element.hpp"
+#include "model/ring_fe.hpp"
+
+namespace hygear {
+
+/// Appends the rim's elements (K, M and the supports' C) over the ring's block of global DOFs
+/// starting at first; names are body + ".cNNNNN" (cell tag), ".supportK", ".foundation".
+void add_solid_rim_elements(const FlexibleRing& ring, int ring_index, int first,
+                            const std::string& body, std::vector<Element>& out);
+
+/// The support each node of the `supports` group belongs to (nearest support angle), as the
+/// node lists per support; a support without a node is an std::invalid_argument.
+std::vector<std::vector<int>> support_node_sets(const FlexibleRing& ring);
+
+/// Entries a contact on the rim takes: 2 DOFs for every node of the largest pair of adjacent
+/// flank patches (the row is padded with zero entries).
+int solid_contact_size(const SolidRim& rim);
+
+/// The ring's part of a contact at angle theta (pitch point at pitch_radius [m]) along the
+/// in-plane normal (nx, ny): writes size
+/// global DOFs (block start first) and their coefficients, and returns the pair's index (the
+/// lower patch, sides numbered apart): constant while the contact stays between the same two
+/// flanks. No allocation.
+int solid_contact_row(const SolidRim& rim, double theta, double pitch_radius, double nx, double ny,
+                      int first, int size, int* dofs, double* g);
+
+/// Every pair of adjacent flank patches as global DOFs (for the matrix pattern).
+std::vector<std::vector<int>> solid_contact_blocks(const SolidRim& rim, int first);
+
+}  // namespace hygear

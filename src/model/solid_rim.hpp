@@ -1,0 +1,62 @@
+#pragma once
+// A ring gear's rim as a 2-D plane-stress mesh of the toothed ring (issue 10), read from a gmsh
+// file (io/gmsh_reader.hpp): the alternative to the beam rim of ring_fe.hpp for a flexible ring.
+// The mesh's nodes carry (x, y) in the fixed frame [m]; the teeth are part of the mesh (no added
+// mass). A planet meshes on the tooth flanks: the flank curves of the mesh become flank patches,
+// each with consistent weights over its nodes (doc/theory.md §14, "Solid rims"), from which the
+// contact row of a moving mesh is interpolated (assembly/solid_rim_elements.hpp). SI units.
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "model/solid_mesh.hpp"
+
+namespace hygear {
+
+/// One tooth flank of the mesh (a curve of the `flanks` group): its nodes with the weights of
+/// a uniform load over the flank (the line integral of the shape functions, summing to 1), its
+/// angle (weight-averaged node angle) and its side: the sign of the flank's outward normal (out
+/// of the material) along e_theta, +1 facing counter-clockwise. The patch moves at a point c
+/// as the weighted rigid-body fit of its nodes (RBE3-like, exact for a rigid rim).
+struct FlankPatch {
+  double theta = 0;  ///< [rad], in [0, 2 pi)
+  int side = 0;      ///< +1 / -1
+  std::vector<int> nodes;
+  std::vector<double> weights;
+  Vec3 centre = Vec3::Zero();  ///< sum w_i x_i [m]
+  double spread = 0;           ///< sum w_i |x_i - centre|^2 [m^2]
+};
+
+/// Nodes of a boundary group with the share of the group's length each carries (consistent
+/// weights of a uniform line load; they sum to the group's length [m]).
+struct BoundaryNodes {
+  std::vector<int> nodes;
+  std::vector<double> length;  ///< [m]
+};
+
+struct SolidRim {
+  SolidMesh mesh;
+  double youngs_modulus = 0;  ///< [Pa]
+  double poisson_ratio = 0;   ///< [-]
+  double density = 0;         ///< [kg/m^3]
+  double thickness = 0;       ///< out of plane: the face width [m]
+  std::vector<int> cells;     ///< the `rim` group's quadrangles
+  /// Flank patches of each side, sorted by angle: [0] side -1, [1] side +1.
+  std::vector<FlankPatch> flanks[2];
+  BoundaryNodes outer;      ///< the `outer` group (foundation)
+  BoundaryNodes supports;   ///< the `supports` group (may be empty)
+  double outer_radius = 0;  ///< mean radius of the outer nodes [m]
+
+  int dof_count() const { return 2 * static_cast<int>(mesh.nodes.size()); }
+  double area() const;  ///< of the rim's cells (teeth included) [m^2]
+  double mass() const { return density * thickness * area(); }  ///< [kg]
+  /// Patches of the side facing +1 / -1.
+  const std::vector<FlankPatch>& side(int s) const { return flanks[s > 0 ? 1 : 0]; }
+};
+
+/// Builds the flank patches, boundary weights and outer radius of rim (its mesh, cells read).
+/// Throws std::invalid_argument naming what is wrong (no flank facing a side, a flank curve not
+/// on the boundary of the rim's cells, patches of one side not matching the other's count).
+void prepare_solid_rim(SolidRim& rim);
+
+}  // namespace hygear
