@@ -40,25 +40,44 @@ struct Energies {
 // ring, n = +-1 (mod N) like a translation; other harmonics are neither (planet and ring
 // modes). A rigid ring's rotation is n = 0, its translation n = 1.
 //
-// A plane-stress rim's nodes are not evenly spaced: its harmonics are the mass-weighted sums
-// X_n = sum_j m_j x_j e^(-i n theta_j) of the radial and tangential displacements, energy
-// |X_n|^2 / sum m_j for |n| <= the node count of the densest circle (Parseval on an even
-// circle); what they miss (variation through the rim depth) is central but neither family.
+// A plane-stress rim's nodes are not evenly spaced, so its harmonics are not orthogonal: first
+// the rim's rigid motion is fitted (lumped masses m_j: mean translation, rotation about the
+// centre of mass), which is n = 1 and n = 0 exactly; the remainder's harmonics are the
+// mass-weighted sums X_n = sum_j m_j r_j e^(-i n theta_j) of its radial and tangential parts,
+// energy |X_n|^2 / sum m_j for |n| <= half the outer nodes (Parseval on an even circle).
 void add_solid_ring(const FlexibleRing& ring, int first, int planets, const Vec& phi,
                     const Vec& mdiag, Energies& e) {
   const std::vector<Vec3>& x = ring.solid->mesh.nodes;
   const int count = static_cast<int>(x.size());
   const int top = static_cast<int>(ring.solid->outer.nodes.size()) / 2;
   double mass = 0;
-  std::vector<double> theta(count), xr(count), xt(count), m(count);
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero(), mean = Eigen::Vector2d::Zero();
+  std::vector<double> m(count);
+  for (int j = 0; j < count; ++j) {
+    m[j] = mdiag(first + 2 * j), mass += m[j];
+    const Eigen::Vector2d u = phi.segment<2>(first + 2 * j);
+    centre += m[j] * x[j].head<2>(), mean += m[j] * u;
+    const double energy = m[j] * u.squaredNorm();
+    e.total += energy, e.central += energy;
+  }
+  centre /= mass, mean /= mass;
+  double inertia = 0, moment = 0;
+  for (int j = 0; j < count; ++j) {
+    const Eigen::Vector2d d = x[j].head<2>() - centre, u = phi.segment<2>(first + 2 * j) - mean;
+    inertia += m[j] * d.squaredNorm(), moment += m[j] * (d.x() * u.y() - d.y() * u.x());
+  }
+  const double omega = moment / inertia;
+  e.translation += mass * mean.squaredNorm();
+  if (planets == 1) e.rotation += mass * mean.squaredNorm();  // (every n is 0 mod 1)
+  e.rotation += inertia * omega * omega;
+  std::vector<double> theta(count), xr(count), xt(count);
   for (int j = 0; j < count; ++j) {
     theta[j] = std::atan2(x[j].y(), x[j].x());
+    const Eigen::Vector2d d = x[j].head<2>() - centre;
+    const Eigen::Vector2d r =
+        phi.segment<2>(first + 2 * j) - mean - omega * Eigen::Vector2d(-d.y(), d.x());
     const double c = std::cos(theta[j]), s = std::sin(theta[j]);
-    const double ux = phi(first + 2 * j), uy = phi(first + 2 * j + 1);
-    xr[j] = c * ux + s * uy, xt[j] = -s * ux + c * uy;
-    m[j] = mdiag(first + 2 * j), mass += m[j];
-    const double energy = m[j] * (ux * ux + uy * uy);
-    e.total += energy, e.central += energy;
+    xr[j] = c * r.x() + s * r.y(), xt[j] = -s * r.x() + c * r.y();
   }
   // X_n for n = 0..top by powers of e^(-i theta_j); X_-n is its conjugate (real x).
   std::vector<std::complex<double>> X(2 * (top + 1), 0.0);
@@ -147,7 +166,15 @@ std::vector<ModeGroup> classify_modes(const Model& model, const DofMap& dofs, co
     }
     groups.push_back({{m}, f, "other"});
   }
-  const Vec mdiag = Vec(M.diagonal());
+  // Mass weights: the diagonal; on a plane-stress rim the row sums (lumped masses, whose first
+  // moments are exact, so that a rigid motion of the rim has no spurious harmonics).
+  Vec mdiag = Vec(M.diagonal());
+  for (std::size_t r = 0; r < model.flexible_rings.size(); ++r)
+    if (model.flexible_rings[r].is_solid()) {
+      const int first = dofs.ring_first(static_cast<int>(r));
+      const int count = model.flexible_rings[r].dof_count();
+      mdiag.segment(first, count) = (M * Vec::Ones(M.cols())).segment(first, count);
+    }
   if (model.stages.empty() && model.flexible_rings.empty()) return groups;
   const double tol = 1e-6;
   for (ModeGroup& g : groups) {

@@ -28,14 +28,23 @@ class RingMeshScript {
   RingMeshScript(const RingMeshScript&) = delete;
   RingMeshScript& operator=(const RingMeshScript&) = delete;
 
-  /// Runs the script with args (plus -o) and reads its mesh with the requirements.
-  SolidMesh mesh(const std::string& args, const io::GmshRequirements& requirements) {
+  /// Runs the script with args (plus -o) and returns the mesh file's path (removed with this
+  /// object).
+  std::string file(const std::string& args) {
     const std::string file = (dir_ / ("mesh" + std::to_string(count_++) + ".msh")).string();
     const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
                             "/meshes/make_ring_mesh.py " + args + " -o " + file + " > /dev/null";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
-    return io::read_gmsh(file, requirements);
+    return file;
   }
+
+  /// Runs the script with args (plus -o) and reads its mesh with the requirements.
+  SolidMesh mesh(const std::string& args, const io::GmshRequirements& requirements) {
+    return io::read_gmsh(file(args), requirements);
+  }
+
+  /// A path in the folder (for files a test writes itself).
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
  private:
   std::filesystem::path dir_;

@@ -1,0 +1,167 @@
+// Requirement (issue 10): a plane-stress mesh of the toothed ring (meshes/make_ring_mesh.py)
+// coupled at the moving planet contacts through consistent weights over the tooth flanks.
+// A very stiff rim reproduces the rigid ring with the same mass, inertia and supports (Lin &
+// Parker 1999 frequencies, mode types and static load sharing to 0.05 %); the contact row moves
+// a rigid rim exactly as the rigid ring's pitch point; three planets around a floating sun
+// share equally on a steel rim.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "analyses/modal_analysis.hpp"
+#include "analyses/static_analysis.hpp"
+#include "assembly/solid_rim_elements.hpp"
+#include "support/case_text.hpp"
+#include "support/planetary_cases.hpp"
+#include "support/ring_mesh_script.hpp"
+
+using namespace hygear;
+
+namespace {
+
+// The Lin & Parker ring (base radius 0.1375 m, 24.6 deg) with 30 teeth, a rim of 15 mm on six
+// supports, meshed once for the whole file (about 4300 nodes).
+struct LinParkerRim {
+  test::RingMeshScript script;
+  std::string file = script.file(
+      "--teeth 30 --module 0.0100817 --pressure-angle 24.6 --rim 0.015 --supports 6 --dim 2 "
+      "--size 0.01");
+};
+LinParkerRim& rim_mesh() {
+  static LinParkerRim r;
+  return r;
+}
+
+constexpr double kDensity = 7850, kFace = 0.02, kSupport = 1e8 / 6;
+
+std::string solid_ring(double youngs, int supports = 6) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "flexible_rings:\n  - body: ring\n    rim: plane_stress\n    mesh: " << rim_mesh().file
+    << "\n    youngs_modulus: " << youngs << "\n    density: " << kDensity
+    << "\n    face_width: " << kFace << "\n    supports: {count: " << supports
+    << ", radial: " << kSupport << ", tangential: " << kSupport << "}\n";
+  return y.str();
+}
+
+// The rigid ring equivalent to the rim: its mass and polar inertia (polygon formulas over the
+// quadrangles) and its supports' stiffness: six isotropic springs k on the outer circle R_o
+// give 6 k in translation and 6 k R_o^2 in torsion.
+std::vector<std::string> rigid_equivalent(const GearSystem& fe) {
+  const SolidRim& rim = *fe.model().flexible_rings[0].solid;
+  double polar = 0;
+  for (const int c : rim.cells) {
+    const std::vector<int>& n = rim.mesh.cells[c].nodes;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const Vec3 &p = rim.mesh.nodes[n[i]], &q = rim.mesh.nodes[n[(i + 1) % n.size()]];
+      const double cross = p.x() * q.y() - q.x() * p.y();
+      polar += cross *
+               (p.x() * p.x() + p.x() * q.x() + q.x() * q.x() + p.y() * p.y() + p.y() * q.y() +
+                q.y() * q.y()) /
+               12;
+    }
+  }
+  std::ostringstream m, j, t;
+  m.precision(17), j.precision(17), t.precision(17);
+  m << "bodies.ring.mass=" << rim.mass();
+  j << "bodies.ring.inertia=" << kDensity * kFace * polar;
+  t << "bearings.ring-support.torsion=" << 6 * kSupport * rim.outer_radius * rim.outer_radius;
+  return {m.str(), j.str(), t.str()};
+}
+
+ModalResult modes_of(const GearSystem& system) {
+  ModalSettings s;  // every mode of the rigid model, the lowest 24 of the rim's
+  s.method = system.dofs().size() > 100 ? "shift-invert" : "dense";
+  s.count = system.dofs().size() > 100 ? 24 : 0;
+  return compute_modes(system, Configuration::initial(system.model()), s);
+}
+
+StaticState equilibrium(const GearSystem& system, double carrier_deg = 0) {
+  Configuration config = Configuration::initial(system.model());
+  config.carrier_angle[0] = carrier_deg * kPi / 180;
+  return solve_static(system, config, system.body_rotations(0.0), StaticSettings{});
+}
+
+}  // namespace
+
+TEST_CASE("a very stiff plane-stress rim reproduces the rigid ring (Lin & Parker)",
+          "[ring][solid][verification]") {
+  // E 1e5 times steel: the rim's own modes far above the gear modes.
+  const std::string yaml =
+      test::lin_parker_loaded(false, "planar",
+                              ", position_errors: [{tangential: 2.0e-5}, {}, {}]") +
+      solid_ring(2e16);
+  const GearSystem fe(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  const GearSystem rigid(test::case_from_yaml(yaml, rigid_equivalent(fe)).model);
+  const ModalResult mr = modes_of(rigid), mf = modes_of(fe);
+  REQUIRE(mr.frequencies_hz.size() >= 18);
+  for (int m = 1; m < 18; ++m) {
+    INFO("mode " << m + 1 << ": rigid " << mr.frequencies_hz(m) << " Hz, plane-stress rim "
+                 << mf.frequencies_hz(m) << " Hz");
+    CHECK(mf.frequencies_hz(m) == Approx(mr.frequencies_hz(m)).epsilon(5e-4));
+  }
+  CHECK(mf.frequencies_hz(18) > 3 * mr.frequencies_hz(17));  // the rim's first own mode
+  for (std::size_t g = 0; g + 1 < mr.groups.size() && mr.groups[g].modes.back() < 18; ++g) {
+    INFO("group " << g + 1 << " at " << mr.groups[g].frequency_hz << " Hz");
+    CHECK(mf.groups[g].type == mr.groups[g].type);
+    CHECK(mf.groups[g].modes.size() == mr.groups[g].modes.size());
+  }
+  // Static load sharing with the pin error, at a carrier angle between teeth.
+  for (const double angle : {0.0, 4.1}) {
+    const StaticState sr = equilibrium(rigid, angle), sf = equilibrium(fe, angle);
+    for (std::size_t m = 0; m < sr.mesh_force.size(); ++m) {
+      INFO("carrier " << angle << " deg, mesh " << m << ": rigid " << sr.mesh_force[m]
+                      << " N, plane-stress rim " << sf.mesh_force[m] << " N");
+      CHECK(sf.mesh_force[m] == Approx(sr.mesh_force[m]).epsilon(5e-4));
+    }
+  }
+}
+
+TEST_CASE("the plane-stress contact row moves a rigid rim as the rigid ring's pitch point",
+          "[ring][solid]") {
+  const GearSystem fe(
+      test::case_from_yaml(test::lin_parker_loaded(false) + solid_ring(2.06e11), {"model.ring=fe"})
+          .model);
+  const SolidRim& rim = *fe.model().flexible_rings[0].solid;
+  const int size = solid_contact_size(rim);
+  std::vector<int> dofs(size);
+  std::vector<double> g(size);
+  const double rp = 0.1375 / std::cos(24.6 * kPi / 180);
+  const Vec3 u0(3e-6, -1e-6, 0);
+  const double omega = 2e-5;
+  for (const double theta : {0.0, 0.05, 1.0, 2.5, 6.2})
+    for (const double nx : {0.6, -0.6}) {
+      const Vec3 n(nx, std::sqrt(1 - nx * nx), 0);
+      const int pair =
+          solid_contact_row(rim, theta, rp, n.x(), n.y(), 0, size, dofs.data(), g.data());
+      CHECK(pair >= 0);
+      double sum = 0, moved = 0;
+      for (int k = 0; k < size; ++k) {
+        const int node = dofs[k] / 2;
+        const Vec3 d = u0 + omega * Vec3::UnitZ().cross(rim.mesh.nodes[node]);
+        moved += g[k] * d(dofs[k] % 2);
+        sum += g[k] * (dofs[k] % 2 ? n.y() : n.x());
+      }
+      const Vec3 c(rp * std::cos(theta), rp * std::sin(theta), 0);
+      INFO("theta " << theta << ", n_x " << nx);
+      CHECK(sum == Approx(1.0).epsilon(1e-12));  // a translation along n moves it by 1
+      CHECK(moved == Approx(n.dot(u0 + omega * Vec3::UnitZ().cross(c))).epsilon(1e-10));
+    }
+}
+
+TEST_CASE("three planets around a floating sun share equally on a plane-stress rim",
+          "[ring][solid][verification]") {
+  const std::string yaml =
+      test::lin_parker_loaded(true, "planar", ", position_errors: [{tangential: 1.5e-5}, {}, {}]") +
+      solid_ring(2.06e11, 5);
+  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  for (const double angle : {0.0, 7.3}) {
+    const StaticState s = equilibrium(system, angle);
+    for (bool c : s.in_contact) REQUIRE(c);
+    const StageSharing sh = stage_sharing(system.model(), 0, s);
+    INFO("carrier " << angle << " deg");
+    CHECK(sh.sun_planet == Approx(1.0).epsilon(1e-8));
+    CHECK(sh.ring_planet == Approx(1.0).epsilon(1e-8));
+  }
+}
