@@ -111,6 +111,9 @@ flexible_rings:                              # the FE ring, used with --ring fe 
     supports: {count: 24, radial: 2.0e9, tangential: 2.0e9}  # [assumed] 24 bolts to the housing
                                              #   on the outer surface; elements: 145 [derived],
                                              #   the first count >= 144 prime to the 99 teeth
+    mesh: ../../meshes/wtg-1.5mw-ring-2d.msh       # the toothed ring in plane stress (meshes/
+                                             #   make_case_meshes.sh), used with
+                                             #   --set flexible_rings.0.rim=plane_stress
 
 bearings:                                    # [scaled] GRC case (radial, axial) x lambda
   # damping [assumed]: 2 % of critical on the body's own mass, c = 2 (0.02) sqrt(k m)

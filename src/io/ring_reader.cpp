@@ -127,7 +127,8 @@ void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, Flexibl
                     double& outer_radius) {
   auto rim = std::make_shared<SolidRim>();
   std::filesystem::path file(m.required_text("mesh"));
-  if (file.is_relative()) file = std::filesystem::path(b.model.source_file).parent_path() / file;
+  if (file.is_relative())
+    file = (std::filesystem::path(b.model.source_file).parent_path() / file).lexically_normal();
   GmshRequirements req;
   req.dimension = 2;
   req.groups = {{"rim", 2}, {"flanks", 1}, {"outer", 1}};
@@ -179,8 +180,7 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
     double outer = 0;
     // rim: beam (the Timoshenko circle) or plane_stress (the mesh); a block may describe both.
     const bool beam_given = m.present("rim_thickness") || m.present("section");
-    const bool solid = m.choice("rim", beam_given || !m.present("mesh") ? "beam" : "plane_stress",
-                                {"beam", "plane_stress"}) == "plane_stress";
+    const bool solid = m.choice("rim", "beam", {"beam", "plane_stress"}) == "plane_stress";
     const double face = blank ? blank->face_width : 0.0;
     if (solid) {
       if (beam_given) {  // checked, not used

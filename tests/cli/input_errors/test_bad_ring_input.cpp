@@ -2,6 +2,9 @@
 // file, the line and the key; the baseline is cases/wtg-1.5mw with its flexible_rings block.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,12 +27,23 @@ CliResult check(const TempDir& dir, const std::string& text,
   return run_cli(args, dir);
 }
 
+// `check --ring fe` with the plane-stress rim of the baseline, its mesh replaced by `mesh`.
+CliResult check_mesh(const TempDir& dir, const std::string& mesh) {
+  return check(dir, baseline(),
+               {"--ring", "fe", "--set", "flexible_rings.0.rim=plane_stress", "--set",
+                "flexible_rings.0.mesh=" + mesh});
+}
+
 }  // namespace
 
 TEST_CASE("the FE ring baseline passes check, rigid and flexible", "[cli][input][ring]") {
   TempDir dir;
   CHECK(check(dir, baseline()).exit_code == 0);
   CHECK(check(dir, baseline(), {}).exit_code == 0);
+  // The plane-stress rim of the bundled mesh (named by its full path: the case is copied).
+  CHECK(
+      check_mesh(dir, std::string(HYGEAR_SOURCE_DIR) + "/meshes/wtg-1.5mw-ring-2d.msh").exit_code ==
+      0);
 }
 
 TEST_CASE("bad flexible_rings values name the file, the line and the key", "[cli][input][ring]") {
@@ -90,4 +104,71 @@ TEST_CASE("the FE ring asked for without a flexible ring, or in the torsional se
   const CliResult w = check(dir, text, {"--ring", "flexible"});
   CHECK(w.exit_code == 2);
   CHECK_THAT(w.err, Catch::Contains("--ring"));
+}
+
+namespace {
+
+// meshes/make_ring_mesh.py with args into dir/name.
+std::string generated(const TempDir& dir, const std::string& name, const std::string& args) {
+  const std::string file = dir / name;
+  const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
+                          "/meshes/make_ring_mesh.py " + args + " -o " + file + " > /dev/null";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("bad plane-stress rim meshes: exit 2 naming the mesh file and the entity",
+          "[cli][input][ring][gmsh]") {
+  TempDir dir;
+  const std::string bundled = std::string(HYGEAR_SOURCE_DIR) + "/meshes/wtg-1.5mw-ring-2d.msh";
+  SECTION("a mesh file that does not exist") {
+    const CliResult r = check_mesh(dir, dir / "none.msh");
+    expect_input_error(r, "error: " + (dir / "none.msh"), {});
+  }
+  SECTION("a plain annulus: no tooth flanks") {
+    const std::string f = generated(dir, "annulus.msh", "--annulus 0.73 0.04 --size 0.05");
+    expect_input_error(check_mesh(dir, f), "error: " + f, {"flanks", "missing"});
+  }
+  SECTION("a 3-D mesh where the rim is plane stress") {
+    const std::string f =
+        generated(dir, "solid.msh", "--annulus 0.73 0.04 --size 0.08 --dim 3 --layers 1");
+    expect_input_error(check_mesh(dir, f), "error: " + f, {"2-D"});
+  }
+  SECTION("an inverted quadrangle") {
+    // The first quadrangle of the rim with two corners swapped: the row after the first block
+    // header "2 <entity> 3 <count>" (2-D cells of type 3) of $Elements.
+    std::string text = read_text(bundled);
+    std::size_t row = text.find("$Elements");
+    for (;;) {
+      row = text.find('\n', row) + 1;
+      if (row == 0 || row >= text.size()) FAIL("no block of quadrangles in " << bundled);
+      std::istringstream header(text.substr(row, text.find('\n', row) - row));
+      long dim = 0, entity = 0, type = 0, count = 0;
+      std::string rest;
+      if (header >> dim >> entity >> type >> count && !(header >> rest) && dim == 2 && type == 3)
+        break;
+    }
+    row = text.find('\n', row) + 1;
+    const std::size_t end = text.find('\n', row);
+    std::istringstream in(text.substr(row, end - row));
+    long tag, a, b, c, d;
+    REQUIRE(in >> tag >> a >> b >> c >> d);
+    text.replace(row, end - row,
+                 std::to_string(tag) + " " + std::to_string(a) + " " + std::to_string(d) + " " +
+                     std::to_string(c) + " " + std::to_string(b));
+    const std::string f = dir / "inverted.msh";
+    write_text(f, text);
+    const int line = static_cast<int>(std::count(text.begin(), text.begin() + row, '\n')) + 1;
+    expect_input_error(check_mesh(dir, f), error_prefix(f, line, "$Elements"),
+                       {"element " + std::to_string(tag), "inverted"});
+  }
+  SECTION("a mesh with another tooth count than the ring gear's") {
+    const std::string f = generated(
+        dir, "teeth98.msh", "--teeth 98 --module 0.0142 --rim 0.04 --size 0.05 --supports 24");
+    // (The mesh came from --set, so the command line is named.)
+    expect_input_error(check_mesh(dir, f), "error: command line: key 'flexible_rings.0.mesh': ",
+                       {f, "98 tooth spaces", "99 teeth"});
+  }
 }
