@@ -1,0 +1,96 @@
+// The FE rim as VTK draws it (analyses/ring_results.hpp): one displacement convention for the
+// beam rim's fibres and the plane-stress mesh, the bodies' (nominal geometry + displacement).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "analyses/ring_results.hpp"
+#include "assembly/ring_beam.hpp"
+#include "support/case_text.hpp"
+#include "support/planetary_cases.hpp"
+#include "support/ring_mesh_script.hpp"
+
+using namespace hygear;
+
+namespace {
+
+const char* kBeamRing = R"(flexible_rings:
+  - body: ring
+    radius: 0.16
+    rim_thickness: 0.01
+    face_width: 0.02
+    elements: 48
+    supports: {count: 6, radial: 1.0e8, tangential: 1.0e8}
+)";
+
+Vec random_state(int n) {
+  Vec q(n);
+  for (int i = 0; i < n; ++i) q(i) = 1e-6 * std::sin(1.7 * i + 0.3);
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("a beam rim in VTK: each fibre point moves by w e_r + (u + psi o) e_theta",
+          "[ring][vtk]") {
+  const GearSystem system(
+      test::case_from_yaml(test::lin_parker_loaded(false) + kBeamRing, {"model.ring=fe"}).model);
+  const FlexibleRing& ring = system.model().flexible_rings[0];
+  const Vec q = random_state(system.dofs().size());
+  const output::RingShape shape = ring_shape(system, 0);
+  const output::RingState state = ring_state(system, 0, q);
+  const int N = ring.mesh.elements, first = system.dofs().ring_first(0);
+  REQUIRE(shape.points.size() == 2u * N);
+  REQUIRE(shape.quads.size() == static_cast<std::size_t>(N));
+  REQUIRE(state.displacement.size() == shape.points.size());
+  const double half = 0.005;
+  for (int j = 0; j < N; ++j)
+    for (int side = 0; side < 2; ++side) {
+      const double o = side ? half : -half, t = ring_node_angle(ring.mesh, j);
+      const double w = q(first + 3 * j), u = q(first + 3 * j + 1), psi = q(first + 3 * j + 2);
+      const Vec3 er(std::cos(t), std::sin(t), 0), et(-std::sin(t), std::cos(t), 0);
+      CHECK((shape.points[2 * j + side] - (0.16 + o) * er).norm() < 1e-14);
+      CHECK((state.displacement[2 * j + side] - (w * er + (u + psi * o) * et)).norm() < 1e-18);
+    }
+  for (const output::CellValues& v : state.cell_values)
+    CHECK(v.values.size() == shape.quads.size());
+}
+
+TEST_CASE("a plane-stress rim in VTK: its mesh, the nodes' displacements, cell stresses",
+          "[ring][vtk][solid]") {
+  test::RingMeshScript script;
+  const std::string mesh = script.file(
+      "--teeth 30 --module 0.0100817 --pressure-angle 24.6 "
+      "--rim 0.015 --supports 6 --dim 2 --size 0.02");
+  const std::string rim =
+      "flexible_rings:\n  - body: ring\n    rim: plane_stress\n    mesh: " + mesh +
+      "\n    face_width: 0.02\n    supports: {count: 6, radial: 1.0e8, "
+      "tangential: 1.0e8}\n";
+  const GearSystem system(
+      test::case_from_yaml(test::lin_parker_loaded(false) + rim, {"model.ring=fe"}).model);
+  const SolidRim& s = *system.model().flexible_rings[0].solid;
+  const int first = system.dofs().ring_first(0);
+  Vec q = Vec::Zero(system.dofs().size());
+  // A uniform strain e in x: sigma_xx = E e / (1 - nu^2), sigma_yy = nu sigma_xx in every cell.
+  const double e = 1e-5;
+  for (std::size_t j = 0; j < s.mesh.nodes.size(); ++j) q(first + 2 * j) = e * s.mesh.nodes[j].x();
+  const output::RingShape shape = ring_shape(system, 0);
+  const output::RingState state = ring_state(system, 0, q);
+  REQUIRE(shape.points.size() == s.mesh.nodes.size());
+  REQUIRE(shape.quads.size() == s.cells.size());
+  for (std::size_t j = 0; j < s.mesh.nodes.size(); ++j)
+    CHECK((state.displacement[j] - Vec3(e * s.mesh.nodes[j].x(), 0, 0)).norm() < 1e-18);
+  const double sxx = s.youngs_modulus * e / (1 - s.poisson_ratio * s.poisson_ratio);
+  const double vm = sxx * std::sqrt(1 - s.poisson_ratio + s.poisson_ratio * s.poisson_ratio);
+  bool found = false;
+  for (const output::CellValues& v : state.cell_values) {
+    REQUIRE(v.values.size() == shape.quads.size());
+    if (v.name != "von_mises_stress_Pa") continue;
+    found = true;
+    for (const double x : v.values) CHECK(x == Approx(vm).epsilon(1e-9));
+  }
+  CHECK(found);
+  const RingPeaks pk = ring_peaks(system, 0, q);
+  CHECK(pk.stress == Approx(vm).epsilon(1e-9));
+  CHECK(pk.radial == Approx(e * s.outer_radius).epsilon(2e-2));
+}
