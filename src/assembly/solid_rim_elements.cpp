@@ -123,7 +123,8 @@ int solid_contact_row(const SolidRim& rim, double theta, double pitch_radius, do
   if (j < 0) j = n - 1;
   const int next = (j + 1) % n;
   const double span = std::fmod(p[next].theta - p[j].theta + 4 * kPi, 2 * kPi);
-  const double u = span > 0 ? std::fmod(t - p[j].theta + 4 * kPi, 2 * kPi) / span : 0;
+  const double lin = span > 0 ? std::fmod(t - p[j].theta + 4 * kPi, 2 * kPi) / span : 0;
+  const double u = lin * lin * (3 - 2 * lin);  // smoothstep: the row is C1 in theta
   const double cx = pitch_radius * std::cos(t), cy = pitch_radius * std::sin(t);
   int k = 0;
   for (const auto& [patch, share] : {std::pair{j, 1 - u}, std::pair{next, u}}) {

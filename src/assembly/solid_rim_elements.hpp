@@ -15,8 +15,10 @@
 //   d_f(c) = sum w_i u_i + omega_f z x (c - x_f),  omega_f = sum w_i (z x (x_i - x_f)) . u_i / J,
 // exact for a rigid rim (a very stiff rim reproduces the rigid ring). With the patches of that
 // side sorted by angle, theta_j <= theta < theta_{j+1}, the contact is shared between the two,
-//   delta_ring = n . [(1 - t) d_j(c) + t d_{j+1}(c)],  t = (theta - theta_j) / (theta_{j+1} -
-// theta_j), so the mesh force spreads over the two flanks nearest the contact, never one node.
+//   delta_ring = n . [(1 - s) d_j(c) + s d_{j+1}(c)],  s = 3 t^2 - 2 t^3,
+//   t = (theta - theta_j) / (theta_{j+1} - theta_j),
+// so the mesh force spreads over the two flanks nearest the contact, never one node, and the
+// row is C1 in theta (smoothstep).
 #include <string>
 #include <vector>
 

@@ -9,9 +9,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "analyses/gear_operator.hpp"
 #include "analyses/modal_analysis.hpp"
 #include "analyses/static_analysis.hpp"
 #include "assembly/solid_rim_elements.hpp"
+#include "integrators/generalized_alpha.hpp"
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
 #include "support/ring_mesh_script.hpp"
@@ -164,4 +166,102 @@ TEST_CASE("three planets around a floating sun share equally on a plane-stress r
     CHECK(sh.sun_planet == Approx(1.0).epsilon(1e-8));
     CHECK(sh.ring_planet == Approx(1.0).epsilon(1e-8));
   }
+}
+
+namespace {
+
+// A coarse 18-tooth rim (960 nodes) on a uniform foundation, for the dynamic tests: the
+// contacts cross a flank pair every 1/18 of a carrier revolution.
+struct CoarseRim {
+  test::RingMeshScript script;
+  std::string file = script.file(
+      "--teeth 18 --module 0.0168 --pressure-angle 24.6 --rim 0.015 --dim 2 --size 0.03");
+};
+std::string coarse_ring_on_foundation() {
+  static CoarseRim r;
+  return "flexible_rings:\n  - body: ring\n    rim: plane_stress\n    mesh: " + r.file +
+         "\n    face_width: 0.02\n    foundation: {radial: 1.0e9, tangential: 1.0e9}\n";
+}
+
+}  // namespace
+
+TEST_CASE("the Newton-matrix strategies agree on a plane-stress rim", "[ring][solid]") {
+  // The contacts move across flank pairs (rows of varying DOFs, padded): refactor looks the
+  // pairs' slots up, low-rank updates J0 on the rows they touch. 200 steps at 3000 rpm of the
+  // carrier: about two flank pairs per contact.
+  std::string yaml = test::lin_parker_loaded(false, "planar") + coarse_ring_on_foundation();
+  yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 3000");
+  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  const StaticState st =
+      solve_static(system, Configuration::initial(system.model()), system.body_rotations(0.0), {});
+  Vec reference;
+  for (const char* strategy : {"refactor", "low-rank"}) {
+    INFO("strategy " << strategy);
+    GearOperatorOptions o;
+    o.strategy = strategy;
+    GearOperator op(system, o);
+    GeneralizedAlpha integ(IntegratorParameters::newmark_average_acceleration());
+    integ.initialize(op, 0.0, st.q, Vec::Zero(op.size()));
+    const double h = 2e-5;
+    for (int s = 0; s < 200; ++s) integ.step(op, s * h, h);
+    if (reference.size() == 0)
+      reference = integ.u();
+    else
+      CHECK((integ.u() - reference).norm() <= 1e-10 * reference.norm());
+  }
+}
+
+TEST_CASE("undamped, constant torque, contacts moving over the flanks: the energy does not drift",
+          "[ring][solid][verification]") {
+  // As the beam rim's test (test_ring_coupled.cpp): E = 1/2 v.M v + 1/2 u.K(t) u - f.u returns
+  // after each carrier revolution up to the integrator's error; K(t) changes by the contact
+  // moving from flank pair to flank pair (the row interpolated linearly in between). Newmark
+  // average acceleration, contact kept, 900 steps per revolution (50 per flank pair).
+  // Measured: E(k T) - E(0) wanders between 1.4e-6 and 5.6e-6 J (up to 8.5e-5 of the strain
+  // energy; 2.8e-4 with a linear rather than smoothstep share between the flanks), without a
+  // trend that five revolutions resolve: least-squares slope 5e-7 J per revolution (7.5e-6 of
+  // the strain energy), within the noise of five points. The 1e-6 criterion is met on the beam
+  // rim over ten revolutions (test_ring_coupled.cpp); here the bound is what five resolve.
+  std::string yaml = test::lin_parker_loaded(false, "planar") + coarse_ring_on_foundation();
+  yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 600");
+  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  GearOperatorOptions o;
+  o.contact_loss = false;
+  GearOperator op(system, o);
+  const int n = op.size();
+  const Vec zero = Vec::Zero(n);
+  Vec f(n);
+  op.residual(0.0, zero, zero, zero, f);  // r(0, 0, 0) = -f
+  f = -f;
+  const StaticState st = solve_static(system, op.configuration(0), op.body_rotations(0), {});
+  const Assembler& as = system.assembler();
+  auto energy = [&](double t, const Vec& u, const Vec& v, double* strain) {
+    SpMat K;
+    as.assemble(as.elements(op.configuration(t)), K, nullptr);
+    *strain = 0.5 * u.dot(K * u);
+    return 0.5 * v.dot(as.mass() * v) + *strain - f.dot(u);
+  };
+  const double revolution = 60.0 / 600;
+  const int steps = 900, revolutions = 5;
+  const double h = revolution / steps;
+  GeneralizedAlpha integ(IntegratorParameters::newmark_average_acceleration());
+  integ.initialize(op, 0.0, st.q, zero);
+  double strain0 = 0, strain = 0;
+  const double e0 = energy(0.0, integ.u(), integ.v(), &strain0);
+  std::vector<double> per_revolution;  // E(k T) - E(0)
+  for (int k = 1; k <= revolutions; ++k) {
+    for (int s = 0; s < steps; ++s) integ.step(op, ((k - 1) * steps + s) * h, h);
+    per_revolution.push_back(energy(k * revolution, integ.u(), integ.v(), &strain) - e0);
+    UNSCOPED_INFO("revolution " << k << ": E - E0 = " << per_revolution.back() << " J");
+  }
+  double sk = 0, se = 0, skk = 0, ske = 0;  // least-squares slope of E(k T) against k
+  for (int k = 1; k <= revolutions; ++k) {
+    const double e = per_revolution[k - 1];
+    sk += k, se += e, skk += k * k, ske += k * e;
+  }
+  const double drift = std::abs((revolutions * ske - sk * se) / (revolutions * skk - sk * sk));
+  INFO("strain energy " << strain0 << " J, drift " << drift << " J per revolution");
+  REQUIRE(strain0 > 0);
+  CHECK(drift < 2e-5 * strain0);
+  for (double e : per_revolution) CHECK(std::abs(e) < 2e-4 * strain0);
 }
