@@ -124,6 +124,82 @@ RingPeaks ring_peaks(const GearSystem& system, int r, const Vec& q) {
   return p;
 }
 
+RingPeakMonitor::RingPeakMonitor(const GearSystem& system, int r)
+    : ring_(system.model().flexible_rings[r]), first_(system.dofs().ring_first(r)) {
+  x_ = ring_nodal_displacements(ring_, first_, Vec::Zero(system.dofs().size()));
+  if (ring_.is_solid()) {  // the centre stress is linear in the corner displacements
+    const SolidRim& rim = *ring_.solid;
+    const PlaneStressMaterial mat{rim.youngs_modulus, rim.poisson_ratio, rim.density,
+                                  rim.thickness};
+    for (const int c : rim.cells) {
+      const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(c)];
+      Eigen::Matrix<double, 4, 2> corners;
+      for (int i = 0; i < 4; ++i) corners.row(i) = rim.mesh.nodes[cell.nodes[i]].head<2>();
+      Eigen::Matrix<double, 3, 8> map;
+      for (int i = 0; i < 8; ++i)
+        map.col(i) = plane_stress_centre(corners, mat, Eigen::Matrix<double, 8, 1>::Unit(i)).stress;
+      centre_stress_.push_back(map);
+      cell_nodes_.push_back({cell.nodes[0], cell.nodes[1], cell.nodes[2], cell.nodes[3]});
+      cell_theta_.push_back(angle_of(rim.mesh.nodes[cell.nodes[0]]));
+    }
+    for (const Vec3& p : rim.mesh.nodes) theta_.push_back(angle_of(p));
+    return;
+  }
+  for (int e = 0; e < ring_.mesh.elements; ++e) {  // the end forces are linear in the DOFs
+    const RingElementMatrices em = ring_element_matrices(ring_.mesh, e);
+    Eigen::Matrix<double, 4, 6> map;
+    for (int i = 0; i < 6; ++i) {
+      double unit[6] = {};
+      unit[i] = 1;
+      const RingSectionForces f = ring_section_forces(ring_.mesh, e, unit);
+      map.col(i) << f.axial[0], f.moment[0], f.axial[1], f.moment[1];
+    }
+    ends_.push_back(map);
+    element_dofs_.push_back(
+        {em.dofs[0], em.dofs[1], em.dofs[2], em.dofs[3], em.dofs[4], em.dofs[5]});
+    theta_.push_back(ring_node_angle(ring_.mesh, e));
+  }
+}
+
+RingPeaks RingPeakMonitor::peaks(const Vec& q) {
+  if (ring_.reduced())
+    x_.noalias() = ring_.basis->modes * q.segment(first_, ring_.retained_modes);
+  else
+    x_ = q.segment(first_, ring_.dof_count());
+  RingPeaks p;
+  if (ring_.is_solid()) {
+    for (std::size_t e = 0; e < centre_stress_.size(); ++e) {
+      Eigen::Matrix<double, 8, 1> u;
+      for (int i = 0; i < 4; ++i) u.segment<2>(2 * i) = x_.segment<2>(2 * cell_nodes_[e][i]);
+      PlaneStressPoint pt;
+      pt.stress = centre_stress_[e] * u;
+      const double vm = pt.von_mises();
+      if (vm > p.stress) p.stress = vm, p.stress_angle = cell_theta_[e];
+    }
+    for (std::size_t j = 0; j < theta_.size(); ++j) {
+      const double ur =
+          std::abs(std::cos(theta_[j]) * x_(2 * j) + std::sin(theta_[j]) * x_(2 * j + 1));
+      if (ur > p.radial) p.radial = ur, p.radial_angle = theta_[j];
+    }
+    return p;
+  }
+  const RingSection& s = ring_.mesh.section;
+  for (std::size_t e = 0; e < ends_.size(); ++e) {
+    Eigen::Matrix<double, 6, 1> qe;
+    for (int i = 0; i < 6; ++i) qe(i) = x_(element_dofs_[e][i]);
+    const Eigen::Vector4d f = ends_[e] * qe;
+    for (int k = 0; k < 2; ++k) {
+      const double stress =
+          std::abs(f(2 * k)) / s.area + std::abs(f(2 * k + 1)) * s.extreme_fibre / s.inertia;
+      const double angle = theta_[(e + k) % theta_.size()];
+      if (stress > p.stress) p.stress = stress, p.stress_angle = angle;
+    }
+    const double w = std::abs(x_(3 * static_cast<int>(e)));
+    if (w > p.radial) p.radial = w, p.radial_angle = theta_[e];
+  }
+  return p;
+}
+
 output::RingShape ring_shape(const GearSystem& system, int r) {
   const FlexibleRing& ring = system.model().flexible_rings[r];
   output::RingShape s;

@@ -3,6 +3,7 @@
 // its displacements in the polar frame and the section forces and the largest fibre stress at
 // the node (the two elements meeting there: forces averaged, stress the larger). A plane-stress
 // rim cell by cell: the centre's stresses, von Mises stress and strain-energy density.
+#include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -41,6 +42,28 @@ struct RingPeaks {
   double radial = 0, radial_angle = 0;  ///< |u_r| [m, rad]
 };
 RingPeaks ring_peaks(const GearSystem& system, int r, const Vec& q);
+
+/// ring_peaks during a transient: what does not change (the beam elements' end-force maps, the
+/// plane-stress cells' centre strain maps, the nodes' radial directions) is computed once, and
+/// peaks() allocates nothing.
+class RingPeakMonitor {
+ public:
+  RingPeakMonitor(const GearSystem& system, int r);
+  RingPeaks peaks(const Vec& q);
+
+ private:
+  const FlexibleRing& ring_;
+  int first_ = 0;
+  Vec x_;  ///< the rim's nodal displacements (reduced ring: modes eta)
+  std::vector<double> theta_;
+  /// Beam: per element the rows giving N and M at its two ends from its six DOFs.
+  std::vector<Eigen::Matrix<double, 4, 6>> ends_;
+  std::vector<std::array<int, 6>> element_dofs_;
+  /// Plane stress: per cell D B0 (stress at the centre) over its eight DOFs, its corner nodes.
+  std::vector<Eigen::Matrix<double, 3, 8>> centre_stress_;
+  std::vector<std::array<int, 4>> cell_nodes_;
+  std::vector<double> cell_theta_;
+};
 
 /// The summary's name of ring_peaks' stress: max_fibre_stress_Pa or max_von_mises_stress_Pa.
 const char* ring_stress_key(const FlexibleRing& ring);

@@ -223,6 +223,8 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   // after skip, at the output stride.
   const std::size_t nr = model.flexible_rings.size();
   std::vector<double> ring_stress_max(nr, 0.0), ring_deflection_max(nr, 0.0);
+  std::vector<RingPeakMonitor> ring_monitors;
+  for (std::size_t r = 0; r < nr; ++r) ring_monitors.emplace_back(system, static_cast<int>(r));
   std::vector<long> separated_steps(nm, 0);  // recorded instants with the mesh out of contact
   long recorded_steps = 0;
 
@@ -243,7 +245,7 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
       for (std::size_t m = 0; m < nm; ++m) force_max[m] = std::max(force_max[m], ms.force[m]);
     if (step % s.output_stride == 0 && t >= s.skip)
       for (std::size_t r = 0; r < nr; ++r) {
-        const RingPeaks pk = ring_peaks(system, static_cast<int>(r), integ.u());
+        const RingPeaks pk = ring_monitors[r].peaks(integ.u());
         ring_stress_max[r] = std::max(ring_stress_max[r], pk.stress);
         ring_deflection_max[r] = std::max(ring_deflection_max[r], pk.radial);
       }

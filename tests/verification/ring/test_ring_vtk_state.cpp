@@ -93,4 +93,36 @@ TEST_CASE("a plane-stress rim in VTK: its mesh, the nodes' displacements, cell s
   const RingPeaks pk = ring_peaks(system, 0, q);
   CHECK(pk.stress == Approx(vm).epsilon(1e-9));
   CHECK(pk.radial == Approx(e * s.outer_radius).epsilon(2e-2));
+  // The transient's monitor gives the same peaks for any state.
+  RingPeakMonitor monitor(system, 0);
+  for (const bool uniform : {true, false}) {
+    const Vec state = uniform ? q : random_state(system.dofs().size());
+    const RingPeaks a = ring_peaks(system, 0, state), b = monitor.peaks(state);
+    CHECK(b.stress == Approx(a.stress).epsilon(1e-12));
+    CHECK(b.radial == Approx(a.radial).epsilon(1e-12));
+    if (uniform) continue;  // (every cell is the largest up to round-off)
+    CHECK(b.stress_angle == a.stress_angle);
+    CHECK(b.radial_angle == a.radial_angle);
+  }
+}
+
+TEST_CASE("the transient's ring monitor gives the beam rim's peaks, full and reduced", "[ring]") {
+  std::string reduced = kBeamRing;
+  reduced += "    reduction: {modes: 20}\n";
+  for (const std::string& ring : {std::string(kBeamRing), reduced}) {
+    const GearSystem system(
+        test::case_from_yaml(test::lin_parker_loaded(false) + ring, {"model.ring=fe"}).model);
+    RingPeakMonitor monitor(system, 0);
+    for (int k = 0; k < 3; ++k) {
+      Vec q = random_state(system.dofs().size());
+      q *= 1 + k;
+      const RingPeaks a = ring_peaks(system, 0, q), b = monitor.peaks(q);
+      INFO(ring);
+      CHECK(a.stress > 0);
+      CHECK(b.stress == Approx(a.stress).epsilon(1e-12));
+      CHECK(b.radial == Approx(a.radial).epsilon(1e-12));
+      CHECK(b.stress_angle == a.stress_angle);
+      CHECK(b.radial_angle == a.radial_angle);
+    }
+  }
 }
