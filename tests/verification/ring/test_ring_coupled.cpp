@@ -13,6 +13,7 @@
 #include "integrators/generalized_alpha.hpp"
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
+#include "support/transient_checks.hpp"
 
 using namespace hygear;
 
@@ -162,50 +163,9 @@ TEST_CASE("undamped, constant torque, moving contact on the FE ring: the energy 
   ring = ring.substr(0, sp) + "    foundation: {radial: 1.0e9, tangential: 1.0e9}\n";
   std::string yaml = test::lin_parker_loaded(false, "planar") + ring;
   yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 600");
-  GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
-  GearOperatorOptions o;
-  o.contact_loss = false;
-  GearOperator op(system, o);
-  const int n = op.size();
-  const Vec zero = Vec::Zero(n);
-  Vec f(n);
-  op.residual(0.0, zero, zero, zero, f);  // r(0, 0, 0) = -f
-  f = -f;
-  const StaticState st = solve_static(system, op.configuration(0), op.body_rotations(0), {});
-  const Assembler& as = system.assembler();
-  auto energy = [&](double t, const Vec& u, const Vec& v, double* strain) {
-    SpMat K;
-    as.assemble(as.elements(op.configuration(t)), K, nullptr);
-    *strain = 0.5 * u.dot(K * u);
-    return 0.5 * v.dot(as.mass() * v) + *strain - f.dot(u);
-  };
-  const double carrier_rps = 600.0 / 60, revolution = 1 / carrier_rps;
-  const int steps = 1500, revolutions = 10;
-  const double h = revolution / steps;
-  GeneralizedAlpha integ(IntegratorParameters::newmark_average_acceleration());
-  integ.initialize(op, 0.0, st.q, zero);
-  double strain0 = 0, strain = 0;
-  const double e0 = energy(0.0, integ.u(), integ.v(), &strain0);
-  std::vector<double> per_revolution;  // E(k T) - E(0)
-  for (int k = 1; k <= revolutions; ++k) {
-    for (int s = 0; s < steps; ++s) {
-      const double t = ((k - 1) * steps + s) * h;
-      integ.step(op, t, h);
-    }
-    per_revolution.push_back(energy(k * revolution, integ.u(), integ.v(), &strain) - e0);
-    UNSCOPED_INFO("revolution " << k << ": E - E0 = " << per_revolution.back() << " J");
-  }
-  // Secular drift: the least-squares slope of E(k T) against k.
-  double sk = 0, se = 0, skk = 0, ske = 0;
-  for (int k = 1; k <= revolutions; ++k) {
-    const double e = per_revolution[k - 1];
-    sk += k, se += e, skk += k * k, ske += k * e;
-  }
-  const double drift = std::abs((revolutions * ske - sk * se) / (revolutions * skk - sk * sk));
-  INFO("strain energy " << strain0 << " J, drift " << drift << " J per revolution");
-  REQUIRE(strain0 > 0);
-  CHECK(drift < 1e-6 * strain0);
-  for (double e : per_revolution) CHECK(std::abs(e) < 1e-4 * strain0);
+  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  const test::EnergyDrift e = test::energy_drift(system, 60.0 / 600, 1500, 10);
+  test::check_energy(e, 1e-6, 1e-4);
 }
 
 TEST_CASE("the Newton-matrix strategies agree on a gearbox with an FE ring",
@@ -216,21 +176,5 @@ TEST_CASE("the Newton-matrix strategies agree on a gearbox with an FE ring",
   std::string yaml = test::lin_parker_loaded(false, "planar") + lin_parker_fe_ring(2.06e11, 144);
   yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 6000");
   GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
-  const StaticState st =
-      solve_static(system, Configuration::initial(system.model()), system.body_rotations(0.0), {});
-  Vec reference;
-  for (const char* strategy : {"refactor", "low-rank", "dense"}) {
-    INFO("strategy " << strategy);
-    GearOperatorOptions o;
-    o.strategy = strategy;
-    GearOperator op(system, o);
-    GeneralizedAlpha integ(IntegratorParameters::newmark_average_acceleration());
-    integ.initialize(op, 0.0, st.q, Vec::Zero(op.size()));
-    const double h = 2e-5;
-    for (int s = 0; s < 300; ++s) integ.step(op, s * h, h);
-    if (reference.size() == 0)
-      reference = integ.u();
-    else
-      CHECK((integ.u() - reference).norm() <= 1e-10 * reference.norm());
-  }
+  test::check_strategies_agree(system, {"refactor", "low-rank", "dense"}, 300, 2e-5, 1e-10);
 }

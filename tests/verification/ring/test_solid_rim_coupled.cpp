@@ -17,6 +17,7 @@
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
 #include "support/ring_mesh_script.hpp"
+#include "support/transient_checks.hpp"
 
 using namespace hygear;
 
@@ -192,23 +193,7 @@ TEST_CASE("the Newton-matrix strategies agree on a plane-stress rim", "[ring][so
   std::string yaml = test::lin_parker_loaded(false, "planar") + coarse_ring_on_foundation();
   yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 3000");
   const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
-  const StaticState st =
-      solve_static(system, Configuration::initial(system.model()), system.body_rotations(0.0), {});
-  Vec reference;
-  for (const char* strategy : {"refactor", "low-rank"}) {
-    INFO("strategy " << strategy);
-    GearOperatorOptions o;
-    o.strategy = strategy;
-    GearOperator op(system, o);
-    GeneralizedAlpha integ(IntegratorParameters::newmark_average_acceleration());
-    integ.initialize(op, 0.0, st.q, Vec::Zero(op.size()));
-    const double h = 2e-5;
-    for (int s = 0; s < 200; ++s) integ.step(op, s * h, h);
-    if (reference.size() == 0)
-      reference = integ.u();
-    else
-      CHECK((integ.u() - reference).norm() <= 1e-10 * reference.norm());
-  }
+  test::check_strategies_agree(system, {"refactor", "low-rank"}, 200, 2e-5, 1e-10);
 }
 
 TEST_CASE("undamped, constant torque, contacts moving over the flanks: the energy does not drift",
@@ -225,43 +210,6 @@ TEST_CASE("undamped, constant torque, contacts moving over the flanks: the energ
   std::string yaml = test::lin_parker_loaded(false, "planar") + coarse_ring_on_foundation();
   yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 600");
   const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
-  GearOperatorOptions o;
-  o.contact_loss = false;
-  GearOperator op(system, o);
-  const int n = op.size();
-  const Vec zero = Vec::Zero(n);
-  Vec f(n);
-  op.residual(0.0, zero, zero, zero, f);  // r(0, 0, 0) = -f
-  f = -f;
-  const StaticState st = solve_static(system, op.configuration(0), op.body_rotations(0), {});
-  const Assembler& as = system.assembler();
-  auto energy = [&](double t, const Vec& u, const Vec& v, double* strain) {
-    SpMat K;
-    as.assemble(as.elements(op.configuration(t)), K, nullptr);
-    *strain = 0.5 * u.dot(K * u);
-    return 0.5 * v.dot(as.mass() * v) + *strain - f.dot(u);
-  };
-  const double revolution = 60.0 / 600;
-  const int steps = 900, revolutions = 5;
-  const double h = revolution / steps;
-  GeneralizedAlpha integ(IntegratorParameters::newmark_average_acceleration());
-  integ.initialize(op, 0.0, st.q, zero);
-  double strain0 = 0, strain = 0;
-  const double e0 = energy(0.0, integ.u(), integ.v(), &strain0);
-  std::vector<double> per_revolution;  // E(k T) - E(0)
-  for (int k = 1; k <= revolutions; ++k) {
-    for (int s = 0; s < steps; ++s) integ.step(op, ((k - 1) * steps + s) * h, h);
-    per_revolution.push_back(energy(k * revolution, integ.u(), integ.v(), &strain) - e0);
-    UNSCOPED_INFO("revolution " << k << ": E - E0 = " << per_revolution.back() << " J");
-  }
-  double sk = 0, se = 0, skk = 0, ske = 0;  // least-squares slope of E(k T) against k
-  for (int k = 1; k <= revolutions; ++k) {
-    const double e = per_revolution[k - 1];
-    sk += k, se += e, skk += k * k, ske += k * e;
-  }
-  const double drift = std::abs((revolutions * ske - sk * se) / (revolutions * skk - sk * sk));
-  INFO("strain energy " << strain0 << " J, drift " << drift << " J per revolution");
-  REQUIRE(strain0 > 0);
-  CHECK(drift < 2e-5 * strain0);
-  for (double e : per_revolution) CHECK(std::abs(e) < 2e-4 * strain0);
+  const test::EnergyDrift e = test::energy_drift(system, 60.0 / 600, 900, 5);
+  test::check_energy(e, 2e-5, 2e-4);
 }
