@@ -86,7 +86,7 @@ void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
     t.output_stride = tr->integer("output_stride", 1, 1, 1000000);
     if (auto vtk = tr->map("vtk")) {
       t.vtk_stride = vtk->integer("stride", 10, 0, 1000000);
-      t.vtk_scale = vtk->number("scale", 1.0, Sign::Positive, "-");
+      t.vtk_scale = vtk->number("scale", 1.0, Sign::NonNegative, "-");  // 0: undeformed
       vtk->done();
     }
     t.duration_origin = tr->origin("duration");

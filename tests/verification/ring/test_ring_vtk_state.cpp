@@ -6,6 +6,7 @@
 
 #include "analyses/ring_results.hpp"
 #include "assembly/ring_beam.hpp"
+#include "core/errors.hpp"
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
 #include "support/ring_mesh_script.hpp"
@@ -125,4 +126,12 @@ TEST_CASE("the transient's ring monitor gives the beam rim's peaks, full and red
       CHECK(b.radial_angle == a.radial_angle);
     }
   }
+}
+
+TEST_CASE("vtk.scale 0 draws the undeformed geometry; a negative scale is refused", "[vtk]") {
+  const std::string yaml = test::lin_parker_loaded(false) +
+                           "analyses: {transient: {duration: 0.01, vtk: {stride: 1, scale: 0}}}\n";
+  CHECK(test::case_from_yaml(yaml).analyses.transient.vtk_scale == 0);
+  CHECK_THROWS_AS(test::case_from_yaml(yaml, {"analyses.transient.vtk.scale=-1"}),
+                  hygear::InputError);
 }
