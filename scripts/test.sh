@@ -21,7 +21,10 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   echo "== ASan + UBSan build"
   # Warnings are errors in the release build; GCC 12 gives false maybe-uninitialized
   # warnings inside <regex> under the sanitizers, so this build does not use -Werror.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHYGEAR_SANITIZE=ON -DHYGEAR_WERROR=OFF \
+  # -O1 (as the sanitizers' documentation advises): Eigen's expression templates at -O0 run
+  # 5-10x slower, which the FE-ring tests (thousands of elements) would pay.
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
+    -DHYGEAR_SANITIZE=ON -DHYGEAR_WERROR=OFF \
     > build-asan.cmake.log 2>&1 || { cat build-asan.cmake.log; exit 1; }
   cmake --build build-asan -j "$(nproc)"
   # The reduced paper studies (label "study") ran in the release pass; here they would take

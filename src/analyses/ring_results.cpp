@@ -48,14 +48,9 @@ RingNodeResults ring_node_results(const GearSystem& system, int r, const Vec& q)
 
 namespace {
 
-double angle_of(const Vec3& x) {
-  const double a = std::atan2(x.y(), x.x());
-  return a < 0 ? a + 2 * kPi : a;
-}
-
 // Radial and tangential displacement of a plane-stress rim's node j.
 std::pair<double, double> polar(const SolidRim& rim, const Vec& x, int j) {
-  const double t = angle_of(rim.mesh.nodes[j]), c = std::cos(t), s = std::sin(t);
+  const double t = polar_angle(rim.mesh.nodes[j]), c = std::cos(t), s = std::sin(t);
   return {c * x(2 * j) + s * x(2 * j + 1), -s * x(2 * j) + c * x(2 * j + 1)};
 }
 
@@ -82,7 +77,7 @@ SolidRimResults solid_rim_results(const GearSystem& system, int r, const Vec& q)
       centre += p / 4;
     }
     const PlaneStressPoint pt = plane_stress_centre(corners, mat, u);
-    const double t = angle_of(centre), c = std::cos(t), s = std::sin(t);
+    const double t = polar_angle(centre), c = std::cos(t), s = std::sin(t);
     const double sx = pt.stress(0), sy = pt.stress(1), txy = pt.stress(2);
     out.sigma_rr[e] = c * c * sx + s * s * sy + 2 * c * s * txy;
     out.sigma_tt[e] = s * s * sx + c * c * sy - 2 * c * s * txy;
@@ -114,12 +109,12 @@ RingPeaks ring_peaks(const GearSystem& system, int r, const Vec& q) {
   for (std::size_t e = 0; e < res.von_mises.size(); ++e)
     if (res.von_mises[e] > p.stress) {
       const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])];
-      p.stress = res.von_mises[e], p.stress_angle = angle_of(rim.mesh.nodes[cell.nodes[0]]);
+      p.stress = res.von_mises[e], p.stress_angle = polar_angle(rim.mesh.nodes[cell.nodes[0]]);
     }
   const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
   for (int j = 0; j < static_cast<int>(rim.mesh.nodes.size()); ++j) {
     const double ur = std::abs(polar(rim, x, j).first);
-    if (ur > p.radial) p.radial = ur, p.radial_angle = angle_of(rim.mesh.nodes[j]);
+    if (ur > p.radial) p.radial = ur, p.radial_angle = polar_angle(rim.mesh.nodes[j]);
   }
   return p;
 }
@@ -140,9 +135,9 @@ RingPeakMonitor::RingPeakMonitor(const GearSystem& system, int r)
         map.col(i) = plane_stress_centre(corners, mat, Eigen::Matrix<double, 8, 1>::Unit(i)).stress;
       centre_stress_.push_back(map);
       cell_nodes_.push_back({cell.nodes[0], cell.nodes[1], cell.nodes[2], cell.nodes[3]});
-      cell_theta_.push_back(angle_of(rim.mesh.nodes[cell.nodes[0]]));
+      cell_theta_.push_back(polar_angle(rim.mesh.nodes[cell.nodes[0]]));
     }
-    for (const Vec3& p : rim.mesh.nodes) theta_.push_back(angle_of(p));
+    for (const Vec3& p : rim.mesh.nodes) theta_.push_back(polar_angle(p));
     return;
   }
   for (int e = 0; e < ring_.mesh.elements; ++e) {  // the end forces are linear in the DOFs
@@ -282,8 +277,8 @@ nlohmann::json write_solid_table(const GearSystem& system, int r, const Vec& q,
   for (int j = 0; j < static_cast<int>(rim.mesh.nodes.size()); ++j) {
     const Vec3& p = rim.mesh.nodes[j];
     const auto [ur, ut] = polar(rim, x, j);
-    csv.row({std::to_string(j)}, {p.x(), p.y(), angle_of(p) * 180 / kPi, x(2 * j), x(2 * j + 1), ur,
-                                  ut, node_stress[j]});
+    csv.row({std::to_string(j)}, {p.x(), p.y(), polar_angle(p) * 180 / kPi, x(2 * j), x(2 * j + 1),
+                                  ur, ut, node_stress[j]});
   }
   csv.close();
   const RingPeaks pk = ring_peaks(system, r, q);

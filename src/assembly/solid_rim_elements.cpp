@@ -10,18 +10,13 @@ namespace hygear {
 
 namespace {
 
-double angle_of(const Vec3& x) {
-  const double a = std::atan2(x.y(), x.x());
-  return a < 0 ? a + 2 * kPi : a;
-}
-
 // Springs k_r e_r e_r^T + k_t e_t e_t^T at each node (times its share) over the nodes' x, y.
 Mat polar_springs(const SolidRim& rim, const std::vector<int>& nodes,
                   const std::vector<double>& share, double kr, double kt) {
   const int n = static_cast<int>(nodes.size());
   Mat k = Mat::Zero(2 * n, 2 * n);
   for (int i = 0; i < n; ++i) {
-    const double t = angle_of(rim.mesh.nodes[nodes[i]]), c = std::cos(t), s = std::sin(t);
+    const double t = polar_angle(rim.mesh.nodes[nodes[i]]), c = std::cos(t), s = std::sin(t);
     Eigen::Matrix2d b;
     b << kr * c * c + kt * s * s, (kr - kt) * c * s, (kr - kt) * c * s, kr * s * s + kt * c * c;
     k.block<2, 2>(2 * i, 2 * i) = share[i] * b;
@@ -30,31 +25,6 @@ Mat polar_springs(const SolidRim& rim, const std::vector<int>& nodes,
 }
 
 }  // namespace
-
-std::vector<std::vector<int>> support_node_sets(const FlexibleRing& ring) {
-  const SolidRim& rim = *ring.solid;
-  const std::size_t count = ring.supports.size();
-  std::vector<std::vector<int>> sets(count);
-  if (count == 0) return sets;
-  for (std::size_t i = 0; i < rim.supports.nodes.size(); ++i) {
-    const double t = angle_of(rim.mesh.nodes[rim.supports.nodes[i]]);
-    std::size_t best = 0;
-    double gap = 1e300;
-    for (std::size_t k = 0; k < count; ++k) {
-      const double d = std::abs(std::remainder(t - ring.supports[k].theta, 2 * kPi));
-      if (d < gap) gap = d, best = k;
-    }
-    sets[best].push_back(static_cast<int>(i));  // index into rim.supports
-  }
-  for (std::size_t k = 0; k < count; ++k)
-    if (sets[k].empty())
-      throw std::invalid_argument(
-          "support " + std::to_string(k + 1) + " at " +
-          std::to_string(ring.supports[k].theta * 180 / kPi) +
-          " deg has no node of the mesh's 'supports' group near it (the mesh has " +
-          std::to_string(rim.supports.nodes.size()) + " support nodes)");
-  return sets;
-}
 
 void add_solid_rim_elements(const FlexibleRing& ring, int ring_index, int first,
                             const std::string& body, std::vector<Element>& out) {

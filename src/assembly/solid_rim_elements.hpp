@@ -32,10 +32,6 @@ namespace hygear {
 void add_solid_rim_elements(const FlexibleRing& ring, int ring_index, int first,
                             const std::string& body, std::vector<Element>& out);
 
-/// The support each node of the `supports` group belongs to (nearest support angle), as the
-/// node lists per support; a support without a node is an std::invalid_argument.
-std::vector<std::vector<int>> support_node_sets(const FlexibleRing& ring);
-
 /// Entries a contact on the rim takes: 2 DOFs for every node of the largest pair of adjacent
 /// flank patches (the row is padded with zero entries).
 int solid_contact_size(const SolidRim& rim);

@@ -194,6 +194,11 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
       m.text("mesh", "");  // the plane-stress alternative, not used
     }
     read_supports(m, ring, outer);
+    if (ring.is_solid()) try {
+        support_node_sets(ring);  // every support finds nodes of the mesh's supports group
+      } catch (const std::invalid_argument& e) {
+        m.fail("supports", std::string(e.what()) + " in " + ring.solid->mesh.file);
+      }
     m.done();
     if (stage < 0 && !model.meshes.empty())
       for (const GearMesh& gm : model.meshes)

@@ -100,6 +100,11 @@ struct FlexibleRing {
 /// eta for a reduced ring.
 Vec ring_nodal_displacements(const FlexibleRing& ring, int first, const Vec& q);
 
+/// A plane-stress rim's supports: for each support the indices into ring.solid->supports of
+/// the nodes nearer its angle than any other support's. A support without a node is an
+/// std::invalid_argument naming it.
+std::vector<std::vector<int>> support_node_sets(const FlexibleRing& ring);
+
 /// Cowper's shear factors (J. Appl. Mech. 33 (1966) 335, Table 1).
 inline double cowper_circle(double nu) {
   return 6 * (1 + nu) / (7 + 6 * nu);

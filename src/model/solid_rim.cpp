@@ -38,11 +38,6 @@ BoundaryNodes boundary_nodes(const SolidMesh& mesh, const std::string& name) {
   return out;
 }
 
-double angle_of(const Vec3& x) {
-  const double a = std::atan2(x.y(), x.x());
-  return a < 0 ? a + 2 * kPi : a;
-}
-
 }  // namespace
 
 double SolidRim::area() const {
@@ -94,7 +89,7 @@ void prepare_solid_rim(SolidRim& rim) {
     const Vec3 mid = 0.5 * (a + b);
     Vec3 normal(b.y() - a.y(), a.x() - b.x(), 0);
     if (normal.dot(mid - centre) < 0) normal = -normal;
-    const double t = angle_of(mid);
+    const double t = polar_angle(mid);
     Accumulator& acc = curves[cell.entity];
     acc.facing += normal.normalized().dot(Vec3(-std::sin(t), std::cos(t), 0)) * L;
     acc.length += L;
@@ -110,7 +105,7 @@ void prepare_solid_rim(SolidRim& rim) {
       p.weights.push_back(share / acc.length);
       mean += share / acc.length * mesh.nodes[node].normalized();
     }
-    p.theta = angle_of(mean);
+    p.theta = polar_angle(mean);
     for (std::size_t i = 0; i < p.nodes.size(); ++i)
       p.centre += p.weights[i] * mesh.nodes[p.nodes[i]];
     for (std::size_t i = 0; i < p.nodes.size(); ++i)

@@ -5,6 +5,7 @@
 // mass). A planet meshes on the tooth flanks: the flank curves of the mesh become flank patches,
 // each with consistent weights over its nodes (doc/theory.md §14, "Solid rims"), from which the
 // contact row of a moving mesh is interpolated (assembly/solid_rim_elements.hpp). SI units.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,12 @@
 #include "model/solid_mesh.hpp"
 
 namespace hygear {
+
+/// Angle of x about the z axis in [0, 2 pi) [rad].
+inline double polar_angle(const Vec3& x) {
+  const double a = std::atan2(x.y(), x.x());
+  return a < 0 ? a + 2 * kPi : a;
+}
 
 /// One tooth flank of the mesh (a curve of the `flanks` group): its nodes with the weights of
 /// a uniform load over the flank (the line integral of the shape functions, summing to 1), its

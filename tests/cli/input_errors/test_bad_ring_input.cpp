@@ -164,6 +164,15 @@ TEST_CASE("bad plane-stress rim meshes: exit 2 naming the mesh file and the enti
     expect_input_error(check_mesh(dir, f), error_prefix(f, line, "$Elements"),
                        {"element " + std::to_string(tag), "inverted"});
   }
+  SECTION("more supports than the mesh has support arcs") {
+    // 48 supports on the 24 arcs: every other support finds no node of the group.
+    const CliResult r =
+        check(dir, baseline(),
+              {"--ring", "fe", "--set", "flexible_rings.0.rim=plane_stress", "--set",
+               "flexible_rings.0.mesh=" + bundled, "--set", "flexible_rings.0.supports.count=48"});
+    expect_input_error(r, "error: " + (dir / "case.yaml"),
+                       {"flexible_rings.0.supports", "support 2", "no node", bundled});
+  }
   SECTION("a mesh with another tooth count than the ring gear's") {
     const std::string f = generated(
         dir, "teeth98.msh", "--teeth 98 --module 0.0142 --rim 0.04 --size 0.05 --supports 24");
