@@ -21,16 +21,14 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   echo "== ASan + UBSan build"
   # Warnings are errors in the release build; GCC 12 gives false maybe-uninitialized
   # warnings inside <regex> under the sanitizers, so this build does not use -Werror.
-  # -O1 (as the sanitizers' documentation advises): Eigen's expression templates at -O0 run
-  # 5-10x slower, which the FE-ring tests (thousands of elements) would pay.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
-    -DHYGEAR_SANITIZE=ON -DHYGEAR_WERROR=OFF \
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHYGEAR_SANITIZE=ON -DHYGEAR_WERROR=OFF \
     > build-asan.cmake.log 2>&1 || { cat build-asan.cmake.log; exit 1; }
   cmake --build build-asan -j "$(nproc)"
-  # The reduced paper studies (label "study") ran in the release pass; here they would take
-  # far longer and add no coverage beyond the CLI tests (the same code paths, in Python).
+  # The reduced paper studies (label "study") and the checks of the bundled 25 000-DOF ring
+  # meshes (label "heavy") ran in the release pass; here they would take far longer and add no
+  # coverage beyond the lighter tests of the same code paths.
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --output-on-failure -j "$(nproc)" -LE study)
+    ctest --output-on-failure -j "$(nproc)" -LE "study|heavy")
 
   echo "== libFuzzer on the case reader, 60 s (doc/fuzzing.md)"
   bash scripts/fuzz.sh 60

@@ -51,3 +51,12 @@ add_subdirectory(benchmarks)  # benchmarks: built, not registered with ctest
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
   add_subdirectory(studies)
 endif()
+# The bundled plane-stress ring meshes (meshes/*-ring-2d.msh) pass `check` with their cases.
+# 25 000-DOF rims: label "heavy", left out of the sanitizer pass, whose lighter plane-stress
+# tests (tests/verification/ring, tests/cli/input_errors) run the same code.
+foreach(_case wtg-1.5mw grc-750kw)
+  add_test(NAME cases/plane-stress-rim:${_case}
+           COMMAND $<TARGET_FILE:hygear> check ${PROJECT_SOURCE_DIR}/cases/${_case} --ring fe
+                   --set flexible_rings.0.rim=plane_stress --quiet)
+  set_tests_properties(cases/plane-stress-rim:${_case} PROPERTIES LABELS heavy TIMEOUT 600)
+endforeach()

@@ -40,10 +40,7 @@ TEST_CASE("the FE ring baseline passes check, rigid and flexible", "[cli][input]
   TempDir dir;
   CHECK(check(dir, baseline()).exit_code == 0);
   CHECK(check(dir, baseline(), {}).exit_code == 0);
-  // The plane-stress rim of the bundled mesh (named by its full path: the case is copied).
-  CHECK(
-      check_mesh(dir, std::string(HYGEAR_SOURCE_DIR) + "/meshes/wtg-1.5mw-ring-2d.msh").exit_code ==
-      0);
+  // (The bundled plane-stress meshes pass check: cases/plane-stress-rim in tests/CMakeLists.txt.)
 }
 
 TEST_CASE("bad flexible_rings values name the file, the line and the key", "[cli][input][ring]") {

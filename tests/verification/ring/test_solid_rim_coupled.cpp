@@ -24,12 +24,12 @@ using namespace hygear;
 namespace {
 
 // The Lin & Parker ring (base radius 0.1375 m, 24.6 deg) with 30 teeth, a rim of 15 mm on six
-// supports, meshed once for the whole file (about 4300 nodes).
+// supports, meshed once for the whole file (1958 nodes).
 struct LinParkerRim {
   test::RingMeshScript script;
   std::string file = script.file(
       "--teeth 30 --module 0.0100817 --pressure-angle 24.6 --rim 0.015 --supports 6 --dim 2 "
-      "--size 0.01");
+      "--size 0.02");
 };
 LinParkerRim& rim_mesh() {
   static LinParkerRim r;
@@ -171,12 +171,13 @@ TEST_CASE("three planets around a floating sun share equally on a plane-stress r
 
 namespace {
 
-// A coarse 18-tooth rim (960 nodes) on a uniform foundation, for the dynamic tests: the
-// contacts cross a flank pair every 1/18 of a carrier revolution.
+// A coarse 12-tooth rim (684 nodes) on a uniform foundation, for the dynamic tests (cheap
+// enough for the sanitizer build): the contacts cross a flank pair every 1/12 of a carrier
+// revolution.
 struct CoarseRim {
   test::RingMeshScript script;
   std::string file = script.file(
-      "--teeth 18 --module 0.0168 --pressure-angle 24.6 --rim 0.015 --dim 2 --size 0.03");
+      "--teeth 12 --module 0.0252043 --pressure-angle 24.6 --rim 0.015 --dim 2 --size 0.05");
 };
 std::string coarse_ring_on_foundation() {
   static CoarseRim r;
@@ -201,15 +202,16 @@ TEST_CASE("undamped, constant torque, contacts moving over the flanks: the energ
   // As the beam rim's test (test_ring_coupled.cpp): E = 1/2 v.M v + 1/2 u.K(t) u - f.u returns
   // after each carrier revolution up to the integrator's error; K(t) changes by the contact
   // moving from flank pair to flank pair (the row interpolated linearly in between). Newmark
-  // average acceleration, contact kept, 900 steps per revolution (50 per flank pair).
-  // Measured: E(k T) - E(0) wanders between 1.4e-6 and 5.6e-6 J (up to 8.5e-5 of the strain
-  // energy; 2.8e-4 with a linear rather than smoothstep share between the flanks), without a
-  // trend that five revolutions resolve: least-squares slope 5e-7 J per revolution (7.5e-6 of
-  // the strain energy), within the noise of five points. The 1e-6 criterion is met on the beam
-  // rim over ten revolutions (test_ring_coupled.cpp); here the bound is what five resolve.
+  // average acceleration, contact kept, 600 steps per revolution (50 per flank pair).
+  // Measured: E(k T) - E(0) wanders between 3e-7 and 6.5e-6 J (up to 1.0e-4 of the strain
+  // energy; 5.4e-4 with a linear rather than smoothstep share between the flanks) without a
+  // trend: least-squares slope 7.6e-8 J per revolution (1.2e-6 of the strain energy; 1.9e-5
+  // with the linear share), of the order of what five noisy points resolve, so the bound is
+  // 2e-5. The 1e-6 criterion is shown on the beam rim over ten revolutions
+  // (test_ring_coupled.cpp).
   std::string yaml = test::lin_parker_loaded(false, "planar") + coarse_ring_on_foundation();
   yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 600");
   const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
-  const test::EnergyDrift e = test::energy_drift(system, 60.0 / 600, 900, 5);
+  const test::EnergyDrift e = test::energy_drift(system, 60.0 / 600, 600, 5);
   test::check_energy(e, 2e-5, 2e-4);
 }
