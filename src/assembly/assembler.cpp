@@ -67,9 +67,8 @@ Assembler::Assembler(const Model& model, const DofMap& dofs) : model_(model), do
       for (std::size_t j = 0; j < e.dofs.size(); ++j)
         if (e.m(i, j) != 0.0) mt.emplace_back(e.dofs[i], e.dofs[j], e.m(i, j));
   }
-  std::vector<Element> rings;
-  add_ring_elements(rings);
-  for (const Element& e : rings)
+  add_ring_elements(ring_elements_);  // constant: built once, copied into each element list
+  for (const Element& e : ring_elements_)
     for (std::size_t i = 0; i < e.dofs.size(); ++i)
       for (std::size_t j = 0; j < e.dofs.size(); ++j)
         if (e.m.size() && e.m(i, j) != 0.0) mt.emplace_back(e.dofs[i], e.dofs[j], e.m(i, j));
@@ -357,7 +356,7 @@ std::vector<Element> Assembler::elements(const Configuration& config,
   for (std::size_t s = 0; s < model_.shafts.size(); ++s)
     out.push_back(shaft_element(static_cast<int>(s), config));
   if (model_.options.carrier_frame_terms) add_carrier_frame_terms(config, out);
-  add_ring_elements(out);
+  out.insert(out.end(), ring_elements_.begin(), ring_elements_.end());
   return out;
 }
 
@@ -377,8 +376,7 @@ Element Assembler::element(int index, const Configuration& config) const {
     add_carrier_frame_terms(config, extra);
     return extra.at(index - nm - nb - ns);
   }
-  add_ring_elements(extra);
-  return extra.at(index - nm - nb - ns - ni);
+  return ring_elements_.at(static_cast<std::size_t>(index - nm - nb - ns - ni));
 }
 
 SpMat Assembler::mass_on_pattern() const {

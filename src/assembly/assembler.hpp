@@ -81,6 +81,7 @@ class Assembler {
   const DofMap& dofs_;
   SpMat pattern_;  ///< all structural entries, values zero
   SpMat mass_;
+  std::vector<Element> ring_elements_;   ///< the FE rings' (constant) elements
   std::vector<std::vector<int>> slots_;  ///< per element: value index of each (i, j)
   /// Slots of a mesh on an FE ring over dofs (its coupling at ring_element), cached per mesh.
   const std::vector<int>& ring_block_slots(int mesh, int ring_element,
