@@ -187,6 +187,18 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
         FlexibleRing unused = ring;
         double r = 0;
         read_beam_rim(m, b, face, unused, r);
+        if (unused.reduced())
+          log::warn(m.path() +
+                    ".reduction: a reduced ring is the beam rim's; the plane-stress "
+                    "rim runs unreduced");
+      } else {
+        for (const char* key :
+             {"elements", "first_node_angle_deg", "shear", "rotary_inertia", "bubble", "teeth_mass",
+              "added_mass_per_length", "reduction", "radius", "root_radius"})
+          if (m.present(key))
+            m.fail(key,
+                   "describes the beam rim (with rim_thickness or section); the "
+                   "plane-stress rim does not use it");
       }
       read_solid_rim(m, b, face, ring, outer);
     } else {

@@ -161,6 +161,17 @@ TEST_CASE("bad plane-stress rim meshes: exit 2 naming the mesh file and the enti
     expect_input_error(check_mesh(dir, f), error_prefix(f, line, "$Elements"),
                        {"element " + std::to_string(tag), "inverted"});
   }
+  SECTION("a beam key in a block that describes only the plane-stress rim") {
+    std::string text = replace_once(baseline(), "    rim_thickness: 0.041853",
+                                    "    rim: plane_stress\n    elements: 100");
+    text = replace_once(text, "../../meshes/wtg-1.5mw-ring-2d.msh", bundled);
+    const std::string file = dir / "case.yaml";
+    write_text(file, text);
+    expect_input_error(
+        run_cli({"check", file, "--quiet", "--ring", "fe"}, dir),
+        error_prefix(file, line_of(text, "elements: 100"), "flexible_rings.0.elements"),
+        {"beam rim", "plane-stress rim does not use it"});
+  }
   SECTION("more supports than the mesh has support arcs") {
     // 48 supports on the 24 arcs: every other support finds no node of the group.
     const CliResult r =
