@@ -21,6 +21,8 @@ packages=(
   python3-scipy          # tests/benchmarks/scipy_peer.py (HyGear against solve_ivp)
   python3-gmsh           # meshes/make_ring_mesh.py (solid ring meshes; tested)
   calculix-ccx           # tests/benchmarks/bench_calculix_ring.py (peer FE code)
+  python3-vtk9           # postprocess/plot_rim_stress.py (reads the rim's .vtu)
+  time                   # tests/benchmarks/bench_plane_stress_rim.sh (peak memory)
 )
 if [[ "${HYGEAR_WITH_PETSC:-0}" == "1" ]]; then
   packages+=(petsc-dev)
