@@ -54,6 +54,22 @@ std::pair<double, double> polar(const SolidRim& rim, const Vec& x, int j) {
   return {c * x(2 * j) + s * x(2 * j + 1), -s * x(2 * j) + c * x(2 * j + 1)};
 }
 
+// The worst cell (von Mises, at its first corner's angle) and node (|u_r|) of a plane-stress
+// rim from its cell results and nodal displacements x.
+RingPeaks solid_peaks(const SolidRim& rim, const SolidRimResults& res, const Vec& x) {
+  RingPeaks p;
+  for (std::size_t e = 0; e < res.von_mises.size(); ++e)
+    if (res.von_mises[e] > p.stress) {
+      const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])];
+      p.stress = res.von_mises[e], p.stress_angle = polar_angle(rim.mesh.nodes[cell.nodes[0]]);
+    }
+  for (int j = 0; j < static_cast<int>(rim.mesh.nodes.size()); ++j) {
+    const double ur = std::abs(polar(rim, x, j).first);
+    if (ur > p.radial) p.radial = ur, p.radial_angle = polar_angle(rim.mesh.nodes[j]);
+  }
+  return p;
+}
+
 }  // namespace
 
 SolidRimResults solid_rim_results(const GearSystem& system, int r, const Vec& q) {
@@ -104,19 +120,8 @@ RingPeaks ring_peaks(const GearSystem& system, int r, const Vec& q) {
     }
     return p;
   }
-  const SolidRim& rim = *ring.solid;
-  const SolidRimResults res = solid_rim_results(system, r, q);
-  for (std::size_t e = 0; e < res.von_mises.size(); ++e)
-    if (res.von_mises[e] > p.stress) {
-      const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])];
-      p.stress = res.von_mises[e], p.stress_angle = polar_angle(rim.mesh.nodes[cell.nodes[0]]);
-    }
-  const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
-  for (int j = 0; j < static_cast<int>(rim.mesh.nodes.size()); ++j) {
-    const double ur = std::abs(polar(rim, x, j).first);
-    if (ur > p.radial) p.radial = ur, p.radial_angle = polar_angle(rim.mesh.nodes[j]);
-  }
-  return p;
+  return solid_peaks(*ring.solid, solid_rim_results(system, r, q),
+                     ring_nodal_displacements(ring, system.dofs().ring_first(r), q));
 }
 
 RingPeakMonitor::RingPeakMonitor(const GearSystem& system, int r)
@@ -281,7 +286,7 @@ nlohmann::json write_solid_table(const GearSystem& system, int r, const Vec& q,
                                   ur, ut, node_stress[j]});
   }
   csv.close();
-  const RingPeaks pk = ring_peaks(system, r, q);
+  const RingPeaks pk = solid_peaks(rim, res, x);
   return {{"body", system.model().bodies[ring.body].name},
           {"rim", "plane_stress"},
           {"max_von_mises_stress_Pa", pk.stress},

@@ -157,7 +157,6 @@ void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, Flexibl
     m.fail("mesh", file.string() + ": the mesh has " + std::to_string(spaces) +
                        " tooth spaces, the ring gear " + std::to_string(teeth) + " teeth");
   outer_radius = rim->outer_radius;
-  ring.mesh.radius = rim->outer_radius;  // for summaries; the contact uses the flanks
   ring.solid = std::move(rim);
 }
 

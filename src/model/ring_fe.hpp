@@ -69,7 +69,7 @@ struct RingBasis {
 /// The FE ring that replaces the in-plane motion (x, y, rz) of a ring body when the model
 /// uses `model.ring: fe`. The body keeps its out-of-plane axes (z, tilts) as a rigid body.
 /// The rim is the beam circle `mesh`, or, when `solid` is set, a plane-stress mesh of the
-/// toothed ring (solid_rim.hpp; then `mesh` only carries the radius for summaries).
+/// toothed ring (solid_rim.hpp; then `mesh` is not used).
 struct FlexibleRing {
   int body = -1;  ///< the ring body it replaces in-plane
   RingMesh mesh;
