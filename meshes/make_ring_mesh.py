@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Generate a toothed ring gear (internal involute teeth) as a gmsh MSH 4.1 ASCII mesh, 2-D plane
 stress (quadrangles in the x-y plane) or 3-D (hexahedra, the 2-D mesh extruded over the face
-width), with the physical groups HyGear's reader expects (src/io/gmsh_reader.hpp):
+width, z from -face_width / 2 to face_width / 2), with the physical groups HyGear's reader
+expects (src/io/gmsh_reader.hpp):
 
   rim       the material (2-D: surface; 3-D: volume)
   flanks    the tooth flanks (2-D: curves; 3-D: surfaces)
@@ -137,11 +138,19 @@ def finish(a, surface, boundary_groups, boundary):
     gmsh.option.setNumber("Mesh.SubdivisionAlgorithm", 2 if a.dim == 3 else 1)
     groups = {}
     if a.dim == 3:
+        # Centred axially on the ring's mid-plane z = 0, where HyGear puts the pitch points.
+        g.translate([(2, surface)], 0, 0, -a.face_width / 2)
         out = g.extrude([(2, surface)], 0, 0, a.face_width, numElements=[a.layers],
                         recombine=True)
         g.synchronize()
         laterals = [t for d, t in out if d == 2][1:]  # out[0] is the top surface
-        lateral_of = dict(zip([abs(c) for c in boundary], laterals))
+        # Each lateral surface by the bottom curve it was swept from (among its boundary).
+        originals = {abs(c) for c in boundary}
+        lateral_of = {}
+        for t in laterals:
+            for _, c in gmsh.model.getBoundary([(2, t)], combined=False, oriented=False):
+                if abs(c) in originals:
+                    lateral_of[abs(c)] = t
         groups["rim"] = (3, [t for d, t in out if d == 3])
         for name, curves in boundary_groups.items():
             groups[name] = (2, [lateral_of[abs(c)] for c in curves])

@@ -35,8 +35,9 @@ void GearSystem::check_fe_rings_held() const {
     double turn = 0;  // mean u / R per unit input rotation
     if (ring.is_solid()) {
       const std::vector<Vec3>& nodes = ring.solid->mesh.nodes;
+      const int d = ring.solid->dimension();
       for (std::size_t j = 0; j < nodes.size(); ++j)
-        turn += (nodes[j].x() * x(2 * j + 1) - nodes[j].y() * x(2 * j)) /
+        turn += (nodes[j].x() * x(d * j + 1) - nodes[j].y() * x(d * j)) /
                 nodes[j].head<2>().squaredNorm() / static_cast<double>(nodes.size());
     } else {
       for (int j = 0; j < ring.mesh.elements; ++j) turn += x(3 * j + 1) / ring.mesh.radius;

@@ -102,7 +102,7 @@ nlohmann::json model_summary_json(const GearSystem& system) {
       const SolidRim& rim = *f.solid;
       rings.push_back(
           {{"body", m.bodies[f.body].name},
-           {"rim", "plane_stress"},
+           {"rim", rim.is_3d() ? "solid" : "plane_stress"},
            {"mesh_file", rim.mesh.file},
            {"nodes", rim.mesh.nodes.size()},
            {"cells", rim.cells.size()},
@@ -115,7 +115,10 @@ nlohmann::json model_summary_json(const GearSystem& system) {
            {"density_kg_per_m3", rim.density},
            {"mass_kg", rim.mass()},
            {"supports", f.supports.size()},
-           {"foundation_N_per_m2", {f.foundation.k_radial, f.foundation.k_tangential}}});
+           {"foundation_N_per_m2",
+            rim.is_3d() ? nlohmann::json{f.foundation.k_radial, f.foundation.k_tangential,
+                                         f.foundation.k_axial}
+                        : nlohmann::json{f.foundation.k_radial, f.foundation.k_tangential}}});
       continue;
     }
     rings.push_back({{"body", m.bodies[f.body].name},
@@ -216,11 +219,12 @@ std::string model_summary_text(const GearSystem& system) {
       const SolidRim& rim = *f.solid;
       std::snprintf(
           line, sizeof line,
-          "\nFE ring %s: plane-stress mesh %s, %zu quadrangles, %zu nodes (%d DOFs from "
+          "\nFE ring %s: %s mesh %s, %zu %s, %zu nodes (%d DOFs from "
           "%d), %zu tooth spaces, outer R = %.1f mm, E = %.4g Pa, mass %.4g kg, %zu "
           "supports%s\n",
-          printable(m.bodies[f.body].name).c_str(), printable(rim.mesh.file).c_str(),
-          rim.cells.size(), rim.mesh.nodes.size(), f.dof_count(),
+          printable(m.bodies[f.body].name).c_str(), rim.is_3d() ? "3-D solid" : "plane-stress",
+          printable(rim.mesh.file).c_str(), rim.cells.size(),
+          rim.is_3d() ? "hexahedra" : "quadrangles", rim.mesh.nodes.size(), f.dof_count(),
           system.dofs().ring_first(static_cast<int>(r)), rim.flanks[0].size(),
           rim.outer_radius * 1e3, rim.youngs_modulus, rim.mass(), f.supports.size(),
           f.foundation.k_radial > 0 || f.foundation.k_tangential > 0 ? " + foundation" : "");

@@ -5,6 +5,7 @@
 
 #include "assembly/plane_stress.hpp"
 #include "assembly/ring_beam.hpp"
+#include "assembly/solid_hex.hpp"
 #include "output/csv_writer.hpp"
 
 namespace hygear {
@@ -48,10 +49,52 @@ RingNodeResults ring_node_results(const GearSystem& system, int r, const Vec& q)
 
 namespace {
 
-// Radial and tangential displacement of a plane-stress rim's node j.
+// Radial and tangential displacement of a plane-stress or 3-D rim's node j.
 std::pair<double, double> polar(const SolidRim& rim, const Vec& x, int j) {
   const double t = polar_angle(rim.mesh.nodes[j]), c = std::cos(t), s = std::sin(t);
-  return {c * x(2 * j) + s * x(2 * j + 1), -s * x(2 * j) + c * x(2 * j + 1)};
+  const int d = rim.dimension();
+  return {c * x(d * j) + s * x(d * j + 1), -s * x(d * j) + c * x(d * j + 1)};
+}
+
+// A solid rim cell's centre stress and strain (Voigt xx, yy, zz, xy, yz, zx; plane stress with
+// the zz, yz, zx rows zero) as linear maps of its corners' DOFs (d per corner).
+struct CentreMaps {
+  Mat stress, strain;  ///< 6 x (d corners)
+};
+CentreMaps centre_maps(const SolidRim& rim, const MeshCell& cell) {
+  const int d = rim.dimension(), n = static_cast<int>(cell.nodes.size());
+  CentreMaps out{Mat::Zero(6, d * n), Mat::Zero(6, d * n)};
+  static constexpr int kPlaneRow[3] = {0, 1, 3};  // xx, yy, xy
+  if (d == 2) {
+    const PlaneStressMaterial mat{rim.youngs_modulus, rim.poisson_ratio, rim.density,
+                                  rim.thickness};
+    Eigen::Matrix<double, 4, 2> corners;
+    for (int i = 0; i < 4; ++i) corners.row(i) = rim.mesh.nodes[cell.nodes[i]].head<2>();
+    for (int i = 0; i < 8; ++i) {
+      const PlaneStressPoint p =
+          plane_stress_centre(corners, mat, Eigen::Matrix<double, 8, 1>::Unit(i));
+      for (int k = 0; k < 3; ++k)
+        out.stress(kPlaneRow[k], i) = p.stress(k), out.strain(kPlaneRow[k], i) = p.strain(k);
+    }
+    return out;
+  }
+  const SolidMaterial mat{rim.youngs_modulus, rim.poisson_ratio, rim.density};
+  Eigen::Matrix<double, 8, 3> corners;
+  for (int i = 0; i < 8; ++i) corners.row(i) = rim.mesh.nodes[cell.nodes[i]].transpose();
+  for (int i = 0; i < 24; ++i) {
+    const SolidPoint p = solid_hex_centre(corners, mat, Eigen::Matrix<double, 24, 1>::Unit(i));
+    out.stress.col(i) = p.stress, out.strain.col(i) = p.strain;
+  }
+  return out;
+}
+
+// The cell's corner DOFs gathered from the rim's nodal displacements x.
+Vec cell_dofs(const SolidRim& rim, const MeshCell& cell, const Vec& x) {
+  const int d = rim.dimension();
+  Vec u(d * static_cast<int>(cell.nodes.size()));
+  for (std::size_t i = 0; i < cell.nodes.size(); ++i)
+    u.segment(d * static_cast<int>(i), d) = x.segment(d * cell.nodes[i], d);
+  return u;
 }
 
 // The worst cell (von Mises, at its first corner's angle) and node (|u_r|) of a plane-stress
@@ -76,30 +119,26 @@ SolidRimResults solid_rim_results(const GearSystem& system, int r, const Vec& q)
   const FlexibleRing& ring = system.model().flexible_rings[r];
   const SolidRim& rim = *ring.solid;
   const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
-  const PlaneStressMaterial mat{rim.youngs_modulus, rim.poisson_ratio, rim.density, rim.thickness};
   SolidRimResults out;
   const std::size_t n = rim.cells.size();
   out.sigma_rr.resize(n), out.sigma_tt.resize(n), out.tau_rt.resize(n);
   out.von_mises.resize(n), out.energy_density.resize(n);
+  if (rim.is_3d()) out.sigma_zz.resize(n);
   for (std::size_t e = 0; e < n; ++e) {
     const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])];
-    Eigen::Matrix<double, 4, 2> corners;
-    Eigen::Matrix<double, 8, 1> u;
+    const CentreMaps maps = centre_maps(rim, cell);
+    const Vec u = cell_dofs(rim, cell, x);
+    const Eigen::Matrix<double, 6, 1> stress = maps.stress * u, strain = maps.strain * u;
     Vec3 centre = Vec3::Zero();
-    for (int i = 0; i < 4; ++i) {
-      const Vec3& p = rim.mesh.nodes[cell.nodes[i]];
-      corners.row(i) << p.x(), p.y();
-      u(2 * i) = x(2 * cell.nodes[i]), u(2 * i + 1) = x(2 * cell.nodes[i] + 1);
-      centre += p / 4;
-    }
-    const PlaneStressPoint pt = plane_stress_centre(corners, mat, u);
+    for (const int i : cell.nodes) centre += rim.mesh.nodes[i] / double(cell.nodes.size());
     const double t = polar_angle(centre), c = std::cos(t), s = std::sin(t);
-    const double sx = pt.stress(0), sy = pt.stress(1), txy = pt.stress(2);
+    const double sx = stress(0), sy = stress(1), txy = stress(3);
     out.sigma_rr[e] = c * c * sx + s * s * sy + 2 * c * s * txy;
     out.sigma_tt[e] = s * s * sx + c * c * sy - 2 * c * s * txy;
     out.tau_rt[e] = (sy - sx) * c * s + (c * c - s * s) * txy;
-    out.von_mises[e] = pt.von_mises();
-    out.energy_density[e] = pt.energy_density();
+    if (rim.is_3d()) out.sigma_zz[e] = stress(2);
+    out.von_mises[e] = von_mises(stress);
+    out.energy_density[e] = 0.5 * strain.dot(stress);
   }
   return out;
 }
@@ -129,19 +168,13 @@ RingPeakMonitor::RingPeakMonitor(const GearSystem& system, int r)
   x_ = ring_nodal_displacements(ring_, first_, Vec::Zero(system.dofs().size()));
   if (ring_.is_solid()) {  // the centre stress is linear in the corner displacements
     const SolidRim& rim = *ring_.solid;
-    const PlaneStressMaterial mat{rim.youngs_modulus, rim.poisson_ratio, rim.density,
-                                  rim.thickness};
     for (const int c : rim.cells) {
       const MeshCell& cell = rim.mesh.cells[static_cast<std::size_t>(c)];
-      Eigen::Matrix<double, 4, 2> corners;
-      for (int i = 0; i < 4; ++i) corners.row(i) = rim.mesh.nodes[cell.nodes[i]].head<2>();
-      Eigen::Matrix<double, 3, 8> map;
-      for (int i = 0; i < 8; ++i)
-        map.col(i) = plane_stress_centre(corners, mat, Eigen::Matrix<double, 8, 1>::Unit(i)).stress;
-      centre_stress_.push_back(map);
-      cell_nodes_.push_back({cell.nodes[0], cell.nodes[1], cell.nodes[2], cell.nodes[3]});
+      centre_stress_.push_back(centre_maps(rim, cell).stress);
+      cell_nodes_.push_back(cell.nodes);
       cell_theta_.push_back(polar_angle(rim.mesh.nodes[cell.nodes[0]]));
     }
+    cell_u_.resize(centre_stress_.empty() ? 0 : centre_stress_.front().cols());
     for (const Vec3& p : rim.mesh.nodes) theta_.push_back(polar_angle(p));
     return;
   }
@@ -168,17 +201,17 @@ RingPeaks RingPeakMonitor::peaks(const Vec& q) {
     x_ = q.segment(first_, ring_.dof_count());
   RingPeaks p;
   if (ring_.is_solid()) {
+    const int d = ring_.solid->dimension();
     for (std::size_t e = 0; e < centre_stress_.size(); ++e) {
-      Eigen::Matrix<double, 8, 1> u;
-      for (int i = 0; i < 4; ++i) u.segment<2>(2 * i) = x_.segment<2>(2 * cell_nodes_[e][i]);
-      PlaneStressPoint pt;
-      pt.stress = centre_stress_[e] * u;
-      const double vm = pt.von_mises();
+      for (std::size_t i = 0; i < cell_nodes_[e].size(); ++i)
+        cell_u_.segment(d * static_cast<int>(i), d) = x_.segment(d * cell_nodes_[e][i], d);
+      cell_stress_.noalias() = centre_stress_[e] * cell_u_;
+      const double vm = von_mises(cell_stress_);
       if (vm > p.stress) p.stress = vm, p.stress_angle = cell_theta_[e];
     }
     for (std::size_t j = 0; j < theta_.size(); ++j) {
       const double ur =
-          std::abs(std::cos(theta_[j]) * x_(2 * j) + std::sin(theta_[j]) * x_(2 * j + 1));
+          std::abs(std::cos(theta_[j]) * x_(d * j) + std::sin(theta_[j]) * x_(d * j + 1));
       if (ur > p.radial) p.radial = ur, p.radial_angle = theta_[j];
     }
     return p;
@@ -207,10 +240,8 @@ output::RingShape ring_shape(const GearSystem& system, int r) {
   if (ring.is_solid()) {  // the mesh itself
     const SolidRim& rim = *ring.solid;
     s.points = rim.mesh.nodes;
-    for (const int c : rim.cells) {
-      const std::vector<int>& n = rim.mesh.cells[static_cast<std::size_t>(c)].nodes;
-      s.quads.push_back({n[0], n[1], n[2], n[3]});
-    }
+    for (const int c : rim.cells)
+      s.cells.push_back(rim.mesh.cells[static_cast<std::size_t>(c)].nodes);
     return s;
   }
   // A beam rim: quads across the depth, points 2 j (inner fibre) and 2 j + 1 (outer).
@@ -223,7 +254,7 @@ output::RingShape ring_shape(const GearSystem& system, int r) {
   }
   for (int e = 0; e < N; ++e) {
     const int a = e, b = (e + 1) % N;
-    s.quads.push_back({2 * a, 2 * b, 2 * b + 1, 2 * a + 1});
+    s.cells.push_back({2 * a, 2 * b, 2 * b + 1, 2 * a + 1});
   }
   return s;
 }
@@ -234,14 +265,16 @@ output::RingState ring_state(const GearSystem& system, int r, const Vec& q) {
   if (ring.is_solid()) {
     const SolidRim& rim = *ring.solid;
     const Vec x = ring_nodal_displacements(ring, system.dofs().ring_first(r), q);
+    const int d = rim.dimension();
     for (std::size_t j = 0; j < rim.mesh.nodes.size(); ++j)
-      s.displacement.emplace_back(x(2 * j), x(2 * j + 1), 0.0);
+      s.displacement.emplace_back(x(d * j), x(d * j + 1), d == 3 ? x(d * j + 2) : 0.0);
     SolidRimResults res = solid_rim_results(system, r, q);
     s.cell_values = {{"strain_energy_density_J_per_m3", std::move(res.energy_density)},
                      {"von_mises_stress_Pa", std::move(res.von_mises)},
                      {"radial_stress_Pa", std::move(res.sigma_rr)},
                      {"hoop_stress_Pa", std::move(res.sigma_tt)},
                      {"shear_stress_Pa", std::move(res.tau_rt)}};
+    if (d == 3) s.cell_values.push_back({"axial_stress_Pa", std::move(res.sigma_zz)});
     return s;
   }
   // A beam rim: a point of the section at offset o from the centre line moves by
@@ -277,18 +310,26 @@ nlohmann::json write_solid_table(const GearSystem& system, int r, const Vec& q,
   for (std::size_t e = 0; e < rim.cells.size(); ++e)
     for (const int n : rim.mesh.cells[static_cast<std::size_t>(rim.cells[e])].nodes)
       node_stress[n] = std::max(node_stress[n], res.von_mises[e]);
-  output::CsvWriter csv(path, {"node", "x_m", "y_m", "theta_deg", "ux_m", "uy_m", "radial_m",
-                               "tangential_m", "von_mises_stress_Pa"});
+  const int d = rim.dimension();
+  std::vector<std::string> columns{"node", "x_m",      "y_m",          "theta_deg",          "ux_m",
+                                   "uy_m", "radial_m", "tangential_m", "von_mises_stress_Pa"};
+  if (d == 3)
+    columns.insert(columns.begin() + 3, "z_m"), columns.insert(columns.begin() + 7, "uz_m");
+  output::CsvWriter csv(path, columns);
   for (int j = 0; j < static_cast<int>(rim.mesh.nodes.size()); ++j) {
     const Vec3& p = rim.mesh.nodes[j];
     const auto [ur, ut] = polar(rim, x, j);
-    csv.row({std::to_string(j)}, {p.x(), p.y(), polar_angle(p) * 180 / kPi, x(2 * j), x(2 * j + 1),
-                                  ur, ut, node_stress[j]});
+    if (d == 3)
+      csv.row({std::to_string(j)}, {p.x(), p.y(), p.z(), polar_angle(p) * 180 / kPi, x(3 * j),
+                                    x(3 * j + 1), x(3 * j + 2), ur, ut, node_stress[j]});
+    else
+      csv.row({std::to_string(j)}, {p.x(), p.y(), polar_angle(p) * 180 / kPi, x(2 * j),
+                                    x(2 * j + 1), ur, ut, node_stress[j]});
   }
   csv.close();
   const RingPeaks pk = solid_peaks(rim, res, x);
   return {{"body", system.model().bodies[ring.body].name},
-          {"rim", "plane_stress"},
+          {"rim", rim.is_3d() ? "solid" : "plane_stress"},
           {"max_von_mises_stress_Pa", pk.stress},
           {"max_von_mises_stress_angle_deg", pk.stress_angle * 180 / kPi},
           {"max_radial_deflection_m", pk.radial},

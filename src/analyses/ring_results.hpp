@@ -2,7 +2,7 @@
 // What an FE ring does at a state q, for tables, summaries and VTK. A beam rim node by node:
 // its displacements in the polar frame and the section forces and the largest fibre stress at
 // the node (the two elements meeting there: forces averaged, stress the larger). A plane-stress
-// rim cell by cell: the centre's stresses, von Mises stress and strain-energy density.
+// or 3-D rim cell by cell: the centre's stresses, von Mises stress and strain-energy density.
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -26,9 +26,10 @@ struct RingNodeResults {
 /// Results of the beam rim of FE ring r (index into model.flexible_rings) at q.
 RingNodeResults ring_node_results(const GearSystem& system, int r, const Vec& q);
 
-/// Per cell of a plane-stress rim (the order of SolidRim::cells), at the cell centre.
+/// Per cell of a plane-stress or 3-D rim (the order of SolidRim::cells), at the cell centre.
 struct SolidRimResults {
   std::vector<double> sigma_rr, sigma_tt, tau_rt;  ///< polar stresses [Pa]
+  std::vector<double> sigma_zz;                    ///< axial stress [Pa] (3-D only)
   std::vector<double> von_mises;                   ///< [Pa]
   std::vector<double> energy_density;              ///< [J/m^3]
 };
@@ -59,9 +60,12 @@ class RingPeakMonitor {
   /// Beam: per element the rows giving N and M at its two ends from its six DOFs.
   std::vector<Eigen::Matrix<double, 4, 6>> ends_;
   std::vector<std::array<int, 6>> element_dofs_;
-  /// Plane stress: per cell D B0 (stress at the centre) over its eight DOFs, its corner nodes.
-  std::vector<Eigen::Matrix<double, 3, 8>> centre_stress_;
-  std::vector<std::array<int, 4>> cell_nodes_;
+  /// Plane stress / 3-D: per cell D B0 (the Voigt stress at the centre) over its corners'
+  /// DOFs, its corner nodes, and work vectors.
+  std::vector<Mat> centre_stress_;
+  std::vector<std::vector<int>> cell_nodes_;
+  Vec cell_u_;
+  Eigen::Matrix<double, 6, 1> cell_stress_;
   std::vector<double> cell_theta_;
 };
 

@@ -17,9 +17,10 @@ void update_ring_contact(const Model& model, const DofMap& dofs, int mesh, doubl
   const FlexibleRing& ring = model.flexible_rings[r];
   if (ring.is_solid()) {  // the flank patches either side of the contact; no bubble
     const int size = static_cast<int>(mc.dofs.size()) - mc.lumped;
-    mc.ring_element = solid_contact_row(*ring.solid, theta, m.radius_a, mc.normal.x(),
-                                        mc.normal.y(), dofs.ring_first(r), size,
-                                        mc.dofs.data() + mc.lumped, mc.g.data() + mc.lumped);
+    mc.ring_element =
+        solid_contact_row(*ring.solid, theta, m.radius_a, mc.normal, dofs.ring_first(r), size,
+                          mc.dofs.data() + mc.lumped, mc.g.data() + mc.lumped,
+                          mc.h.size() ? mc.h.data() + mc.lumped : nullptr);
     mc.series_compliance = 0;
     return;
   }

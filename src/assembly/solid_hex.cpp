@@ -32,12 +32,7 @@ void strain_column(B& b, int col, int c, const Eigen::Vector3d& g) {
   if (c == 2) b(4, col) = g(1), b(5, col) = g(0);
 }
 
-}  // namespace
-
-HexMatrices solid_hex(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial& m) {
-  if (!(m.youngs_modulus > 0) || !(m.density >= 0) ||
-      !(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
-    throw std::invalid_argument("solid_hex: invalid material");
+Eigen::Matrix<double, 6, 6> elasticity(const SolidMaterial& m) {
   const double E = m.youngs_modulus, nu = m.poisson_ratio;
   const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
   Eigen::Matrix<double, 6, 6> D = Eigen::Matrix<double, 6, 6>::Zero();
@@ -46,6 +41,35 @@ HexMatrices solid_hex(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial&
     D(i, i) += 2 * mu;
     D(3 + i, 3 + i) = mu;
   }
+  return D;
+}
+
+}  // namespace
+
+double von_mises(const Eigen::Matrix<double, 6, 1>& s) {
+  const double d =
+      (s(0) - s(1)) * (s(0) - s(1)) + (s(1) - s(2)) * (s(1) - s(2)) + (s(2) - s(0)) * (s(2) - s(0));
+  return std::sqrt(0.5 * d + 3 * (s(3) * s(3) + s(4) * s(4) + s(5) * s(5)));
+}
+
+SolidPoint solid_hex_centre(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial& material,
+                            const Eigen::Matrix<double, 24, 1>& u) {
+  const Eigen::Matrix<double, 3, 8> dN = shape_derivatives(0, 0, 0);
+  const Eigen::Matrix<double, 3, 8> dNx = (dN * x).inverse() * dN;
+  Eigen::Matrix<double, 6, 24> B = Eigen::Matrix<double, 6, 24>::Zero();
+  for (int i = 0; i < 8; ++i)
+    for (int c = 0; c < 3; ++c) strain_column(B, 3 * i + c, c, dNx.col(i));
+  SolidPoint p;
+  p.strain = B * u;
+  p.stress = elasticity(material) * p.strain;
+  return p;
+}
+
+HexMatrices solid_hex(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial& m) {
+  if (!(m.youngs_modulus > 0) || !(m.density >= 0) ||
+      !(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
+    throw std::invalid_argument("solid_hex: invalid material");
+  const Eigen::Matrix<double, 6, 6> D = elasticity(m);
   const Eigen::Matrix3d J0 = shape_derivatives(0, 0, 0) * x;
   const double det0 = J0.determinant();
   if (!(det0 > 0)) throw std::invalid_argument("solid_hex: inverted element");

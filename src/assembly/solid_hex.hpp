@@ -28,6 +28,20 @@ struct HexMatrices {
 /// the top face) [m].
 HexMatrices solid_hex(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial& material);
 
+/// Strain and stress at the element's centre for its corner displacements u (x1, y1, z1, ...):
+/// the trilinear part alone, the incompatible modes' derivatives vanishing there. Voigt order
+/// xx, yy, zz, xy, yz, zx, engineering shear strains.
+struct SolidPoint {
+  Eigen::Matrix<double, 6, 1> strain;                                 ///< [-]
+  Eigen::Matrix<double, 6, 1> stress;                                 ///< [Pa]
+  double energy_density() const { return 0.5 * strain.dot(stress); }  ///< [J/m^3]
+};
+SolidPoint solid_hex_centre(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial& material,
+                            const Eigen::Matrix<double, 24, 1>& u);
+
+/// Von Mises stress of a Voigt stress (xx, yy, zz, xy, yz, zx) [Pa].
+double von_mises(const Eigen::Matrix<double, 6, 1>& stress);
+
 /// K and M of the given cells of a 3-D mesh (8-node hexahedra; others are refused with
 /// std::invalid_argument naming the cell); node i's DOFs 3 i + (0, 1, 2).
 SolidMatrices solid_matrices(const SolidMesh& mesh, const std::vector<int>& cells,

@@ -89,8 +89,10 @@ void derive_mass_properties(CaseBuilder& b) {
       throw InputError(model.source_file, 0, "bodies." + body.name + "." + key, what);
     };
     // An FE ring carries the body's in-plane motion: its lumped axes are z and the tilts only.
-    const bool fe_ring = model.flexible_ring_of(static_cast<int>(i)) >= 0;
-    if (body.mass <= 0 && !(fe_ring && model.dof_set == DofSet::Planar))
+    // A 3-D solid rim carries all six.
+    const int ring = model.flexible_ring_of(static_cast<int>(i));
+    const bool fe_ring = ring >= 0, solid_3d = fe_ring && model.flexible_rings[ring].is_3d();
+    if (body.mass <= 0 && !(fe_ring && (model.dof_set == DofSet::Planar || solid_3d)))
       fail("mass", "missing; expected a positive mass [kg] (or tooth data to derive it)");
     if (body.polar_inertia <= 0 && !fe_ring)
       fail("inertia", "missing; expected a positive polar inertia [kg m^2] (or tooth data)");

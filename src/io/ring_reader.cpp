@@ -75,6 +75,16 @@ void read_section(YamlMap& m, const CaseBuilder& b, int body, double face_width,
 }
 
 void read_supports(YamlMap& m, FlexibleRing& ring, double outer_radius) {
+  // Axial springs hold a 3-D rim's z and tilts; the other rims leave those to the ring body.
+  const bool solid_3d = ring.is_3d();
+  auto axial = [&](YamlMap& map, const char* unit) {
+    const double k = map.number("axial", 0, Sign::NonNegative, unit);
+    if (k > 0 && !solid_3d)
+      log::warn(map.path() +
+                ".axial: acts on a 3-D solid rim only (rim: solid); this rim's "
+                "axial motion and tilts are the ring body's");
+    return solid_3d ? k : 0.0;
+  };
   if (auto sp = m.map("supports")) {
     const int count = sp->integer("count", 0, 1, 100000);
     const double first = deg2rad(sp->number("first_angle_deg", 0, Sign::Any, "deg"));
@@ -82,9 +92,11 @@ void read_supports(YamlMap& m, FlexibleRing& ring, double outer_radius) {
     s.radius = sp->number("radius", outer_radius, Sign::Positive, "m");
     s.k_radial = sp->required_number("radial", Sign::NonNegative, "N/m");
     s.k_tangential = sp->required_number("tangential", Sign::NonNegative, "N/m");
+    s.k_axial = axial(*sp, "N/m");
     if (auto d = sp->map("damping")) {
       s.c_radial = d->number("radial", 0, Sign::NonNegative, "N s/m");
       s.c_tangential = d->number("tangential", 0, Sign::NonNegative, "N s/m");
+      s.c_axial = axial(*d, "N s/m");
       d->done();
     }
     if (!(s.k_radial > 0) && !(s.k_tangential > 0))
@@ -99,8 +111,14 @@ void read_supports(YamlMap& m, FlexibleRing& ring, double outer_radius) {
     ring.foundation.radius = f->number("radius", outer_radius, Sign::Positive, "m");
     ring.foundation.k_radial = f->number("radial", 0, Sign::NonNegative, "N/m^2");
     ring.foundation.k_tangential = f->number("tangential", 0, Sign::NonNegative, "N/m^2");
+    ring.foundation.k_axial = axial(*f, "N/m^2");
     f->done();
   }
+  if (solid_3d && ring.foundation.k_axial == 0 &&
+      (ring.supports.empty() || !(ring.supports.front().k_axial > 0)))
+    m.fail("supports",
+           "a 3-D rim needs an axial stiffness (supports.axial [N/m] or "
+           "foundation.axial [N/m^2]): nothing else holds its axial motion and tilts");
 }
 
 // A beam rim: its section, element count and options.
@@ -122,35 +140,47 @@ void read_beam_rim(YamlMap& m, const CaseBuilder& b, double face_width, Flexible
   }
 }
 
-// A plane-stress rim (key `mesh`): the toothed ring's gmsh mesh, its material and face width.
-void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, FlexibleRing& ring,
-                    double& outer_radius) {
+// A plane-stress (dimension 2) or 3-D solid (dimension 3) rim (key `mesh`): the toothed
+// ring's gmsh mesh, its material and, in 2-D, its face width (a 3-D mesh has its own).
+void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, int dimension,
+                    FlexibleRing& ring, double& outer_radius) {
   auto rim = std::make_shared<SolidRim>();
   std::filesystem::path file(m.required_text("mesh"));
   if (file.is_relative())
     file = (std::filesystem::path(b.model.source_file).parent_path() / file).lexically_normal();
   GmshRequirements req;
-  req.dimension = 2;
-  req.groups = {{"rim", 2}, {"flanks", 1}, {"outer", 1}};
-  if (auto sp = m.map("supports"); sp && sp->has("count")) req.groups.push_back({"supports", 1});
+  req.dimension = dimension;
+  req.groups = {{"rim", dimension}, {"flanks", dimension - 1}, {"outer", dimension - 1}};
+  if (auto sp = m.map("supports"); sp && sp->has("count"))
+    req.groups.push_back({"supports", dimension - 1});
   rim->mesh = read_gmsh(file.string(), req);
   rim->youngs_modulus = m.number("youngs_modulus", 2.06e11, Sign::Positive, "Pa");
   rim->poisson_ratio = m.bounded("poisson_ratio", 0.3, 0.0, 0.499, "-");
   rim->density = m.number("density", b.density, Sign::Positive, "kg/m^3");
+  const bool width_given = m.present("face_width");
   rim->thickness = m.number("face_width", face_width, Sign::Positive, "m");
-  if (!(rim->thickness > 0)) m.fail("face_width", "give the rim's face width (or the stage's)");
+  if (!(rim->thickness > 0) && dimension == 2)
+    m.fail("face_width", "give the rim's face width (or the stage's)");
   rim->cells = rim->mesh.group("rim")->cells;
+  const CellType kind = dimension == 3 ? CellType::Hex8 : CellType::Quad4;
   for (const int c : rim->cells)
-    if (rim->mesh.cells[c].type != CellType::Quad4)
+    if (rim->mesh.cells[c].type != kind)
       m.fail("mesh", file.string() + ": group 'rim': element " +
                          std::to_string(rim->mesh.cells[c].tag) + " is a " +
                          cell_name(rim->mesh.cells[c].type) +
-                         "; plane-stress rims are 4-node quadrangles (meshes/make_ring_mesh.py)");
+                         (dimension == 3 ? "; 3-D rims are 8-node hexahedra"
+                                         : "; plane-stress rims are 4-node quadrangles") +
+                         " (meshes/make_ring_mesh.py)");
+  const double given_width = rim->thickness;
   try {
     prepare_solid_rim(*rim);
   } catch (const std::invalid_argument& e) {
     m.fail("mesh", file.string() + ": " + e.what());
   }
+  if (dimension == 3 && width_given && std::abs(given_width - rim->thickness) > 1e-6 * given_width)
+    m.fail("face_width", "the 3-D mesh " + file.string() + " is " + std::to_string(rim->thickness) +
+                             " m wide axially, not " + std::to_string(given_width) +
+                             " m (leave face_width out)");
   const int teeth = b.model.bodies[ring.body].teeth;
   const int spaces = static_cast<int>(rim->flanks[0].size());
   if (teeth > 0 && spaces != teeth)
@@ -177,9 +207,12 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
       m.fail("body", "'" + body.name + "' is a " + body_role_name(body.role) + ", not a ring gear");
     const std::optional<GearBlank>& blank = b.specs[ring.body].blank;
     double outer = 0;
-    // rim: beam (the Timoshenko circle) or plane_stress (the mesh); a block may describe both.
+    // rim: beam (the Timoshenko circle), plane_stress or solid (a 2-D or 3-D mesh); a block
+    // may describe the beam and a mesh.
     const bool beam_given = m.present("rim_thickness") || m.present("section");
-    const bool solid = m.choice("rim", "beam", {"beam", "plane_stress"}) == "plane_stress";
+    const std::string kind = m.choice("rim", "beam", {"beam", "plane_stress", "solid"});
+    const bool solid = kind != "beam";
+    const std::string rim_name = kind == "solid" ? "3-D" : "plane-stress";
     const double face = blank ? blank->face_width : 0.0;
     if (solid) {
       if (beam_given) {  // checked, not used
@@ -187,19 +220,17 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
         double r = 0;
         read_beam_rim(m, b, face, unused, r);
         if (unused.reduced())
-          log::warn(m.path() +
-                    ".reduction: a reduced ring is the beam rim's; the plane-stress "
-                    "rim runs unreduced");
+          log::warn(m.path() + ".reduction: a reduced ring is the beam rim's; the " + rim_name +
+                    " rim runs unreduced");
       } else {
         for (const char* key :
              {"elements", "first_node_angle_deg", "shear", "rotary_inertia", "bubble", "teeth_mass",
               "added_mass_per_length", "reduction", "radius", "root_radius"})
           if (m.present(key))
-            m.fail(key,
-                   "describes the beam rim (with rim_thickness or section); the "
-                   "plane-stress rim does not use it");
+            m.fail(key, "describes the beam rim (with rim_thickness or section); the " + rim_name +
+                            " rim does not use it");
       }
-      read_solid_rim(m, b, face, ring, outer);
+      read_solid_rim(m, b, face, kind == "solid" ? 3 : 2, ring, outer);
     } else {
       read_beam_rim(m, b, face, ring, outer);
       m.text("mesh", "");  // the plane-stress alternative, not used

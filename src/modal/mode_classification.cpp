@@ -40,31 +40,33 @@ struct Energies {
 // ring, n = +-1 (mod N) like a translation; other harmonics are neither (planet and ring
 // modes). A rigid ring's rotation is n = 0, its translation n = 1.
 //
-// A plane-stress rim's nodes are not evenly spaced, so its harmonics are not orthogonal: first
-// the rim's rigid motion is fitted (lumped masses m_j: mean translation, rotation about the
-// centre of mass), which is n = 1 and n = 0 exactly; the remainder's harmonics are the
-// mass-weighted sums X_n = sum_j m_j r_j e^(-i n theta_j) of its radial and tangential parts,
-// energy |X_n|^2 / sum m_j for |n| <= half the outer nodes (Parseval on an even circle).
+// A plane-stress or 3-D rim's nodes are not evenly spaced, so its harmonics are not
+// orthogonal: first the rim's rigid in-plane motion is fitted (lumped masses m_j: mean
+// translation, rotation about the centre of mass), which is n = 1 and n = 0 exactly; the
+// remainder's harmonics are the mass-weighted sums X_n = sum_j m_j r_j e^(-i n theta_j) of its
+// radial and tangential parts, energy |X_n|^2 / sum m_j for |n| <= half the outer nodes
+// (Parseval on an even circle). A 3-D rim's axial motion counts in the total and the central
+// members' energy only, as the rigid bodies' axial motion and tilts do.
 void add_solid_ring(const FlexibleRing& ring, int first, int planets, const Vec& phi,
                     const Vec& mdiag, Energies& e) {
   const std::vector<Vec3>& x = ring.solid->mesh.nodes;
-  const int count = static_cast<int>(x.size());
+  const int count = static_cast<int>(x.size()), d = ring.solid->dimension();
   const int top = static_cast<int>(ring.solid->outer.nodes.size()) / 2;
   double mass = 0;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero(), mean = Eigen::Vector2d::Zero();
   std::vector<double> m(count);
   for (int j = 0; j < count; ++j) {
-    m[j] = mdiag(first + 2 * j), mass += m[j];
-    const Eigen::Vector2d u = phi.segment<2>(first + 2 * j);
+    m[j] = mdiag(first + d * j), mass += m[j];
+    const Eigen::Vector2d u = phi.segment<2>(first + d * j);
     centre += m[j] * x[j].head<2>(), mean += m[j] * u;
-    const double energy = m[j] * u.squaredNorm();
+    const double energy = m[j] * phi.segment(first + d * j, d).squaredNorm();
     e.total += energy, e.central += energy;
   }
   centre /= mass, mean /= mass;
   double inertia = 0, moment = 0;
   for (int j = 0; j < count; ++j) {
-    const Eigen::Vector2d d = x[j].head<2>() - centre, u = phi.segment<2>(first + 2 * j) - mean;
-    inertia += m[j] * d.squaredNorm(), moment += m[j] * (d.x() * u.y() - d.y() * u.x());
+    const Eigen::Vector2d r = x[j].head<2>() - centre, u = phi.segment<2>(first + d * j) - mean;
+    inertia += m[j] * r.squaredNorm(), moment += m[j] * (r.x() * u.y() - r.y() * u.x());
   }
   const double omega = moment / inertia;
   e.translation += mass * mean.squaredNorm();
@@ -73,9 +75,9 @@ void add_solid_ring(const FlexibleRing& ring, int first, int planets, const Vec&
   std::vector<double> theta(count), xr(count), xt(count);
   for (int j = 0; j < count; ++j) {
     theta[j] = std::atan2(x[j].y(), x[j].x());
-    const Eigen::Vector2d d = x[j].head<2>() - centre;
+    const Eigen::Vector2d a = x[j].head<2>() - centre;
     const Eigen::Vector2d r =
-        phi.segment<2>(first + 2 * j) - mean - omega * Eigen::Vector2d(-d.y(), d.x());
+        phi.segment<2>(first + d * j) - mean - omega * Eigen::Vector2d(-a.y(), a.x());
     const double c = std::cos(theta[j]), s = std::sin(theta[j]);
     xr[j] = c * r.x() + s * r.y(), xt[j] = -s * r.x() + c * r.y();
   }

@@ -15,9 +15,10 @@ DofMap::DofMap(const Model& model) : axes_(active_axes(model.dof_set)) {
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
     body_names_.push_back(model.bodies[b].name);
     if (model.bodies[b].fixed) continue;
-    const bool flexible = model.flexible_ring_of(static_cast<int>(b)) >= 0;
+    const int r = model.flexible_ring_of(static_cast<int>(b));
+    const bool flexible = r >= 0, solid_3d = flexible && model.flexible_rings[r].is_3d();
     for (Axis a : axes_) {
-      if (flexible && in_plane(a)) continue;
+      if (solid_3d || (flexible && in_plane(a))) continue;
       index_[b * 6 + static_cast<int>(a)] = size();
       body_of_.push_back(static_cast<int>(b));
       axis_of_.push_back(a);
@@ -29,11 +30,15 @@ DofMap::DofMap(const Model& model) : axes_(active_axes(model.dof_set)) {
     const FlexibleRing& ring = model.flexible_rings[r];
     ring_first_.push_back(size());
     reduced_.push_back(ring.reduced());
-    solid_.push_back(ring.is_solid());
+    solid_.push_back(ring.is_solid() ? ring.solid->dimension() : 0);
     for (int i = 0; i < ring.dof_count(); ++i) {
       static const Axis polar[3] = {Axis::X, Axis::Y, Axis::RZ};
+      static const Axis cartesian[3] = {Axis::X, Axis::Y, Axis::Z};
       body_of_.push_back(ring.body);
-      axis_of_.push_back(ring.reduced() ? Axis::X : ring.is_solid() ? polar[i % 2] : polar[i % 3]);
+      axis_of_.push_back(ring.reduced()    ? Axis::X
+                         : ring.is_3d()    ? cartesian[i % 3]
+                         : ring.is_solid() ? polar[i % 2]
+                                           : polar[i % 3]);
       ring_of_.push_back(static_cast<int>(r));
     }
   }
@@ -57,9 +62,10 @@ std::string DofMap::coordinate(int dof) const {
     std::snprintf(node, sizeof node, "mode%03d", local + 1);
     return node;
   }
-  if (solid_[r]) {  // a plane-stress rim: x, y of mesh node n (0-based)
-    std::snprintf(node, sizeof node, "n%05d.", local / 2);
-    return node + std::string(local % 2 ? "y" : "x");
+  if (const int d = solid_[r]) {  // a plane-stress or 3-D rim: x, y (, z) of mesh node n
+    std::snprintf(node, sizeof node, "n%05d.", local / d);
+    static const char* names[] = {"x", "y", "z"};
+    return node + std::string(names[local % d]);
   }
   std::snprintf(node, sizeof node, "n%03d.", local / 3);
   static const char* names[] = {"w", "u", "psi"};

@@ -2,7 +2,7 @@
 // Global numbering of the model's degrees of freedom: body by body, axes in DofSet order, then
 // the nodes of every FE ring (3 per node: w radial, u tangential, psi rotation; ring_fe.hpp).
 // Fixed (grounded) bodies carry none; a body with an FE ring keeps only its out-of-plane axes
-// (z, rx, ry), its in-plane motion being the ring's.
+// (z, rx, ry), its in-plane motion being the ring's; with a 3-D solid rim it keeps none.
 #include <string>
 #include <vector>
 
@@ -45,7 +45,7 @@ class DofMap {
   std::vector<Axis> axis_of_;
   std::vector<int> ring_first_, ring_of_;
   std::vector<bool> reduced_;  ///< per ring: modal coordinates (named mode001, ...)
-  std::vector<bool> solid_;    ///< per ring: a plane-stress rim (x, y per node)
+  std::vector<int> solid_;     ///< per ring: 2 plane stress (x, y), 3 solid (x, y, z), 0 beam
   int lumped_ = 0;
 };
 

@@ -37,7 +37,9 @@ struct RingMesh {
 };
 
 /// A discrete support (bolt, spline key) of the rim: springs from the point of the section at
-/// radius `radius` on the ray theta to the ground, radial and tangential in the polar frame.
+/// radius `radius` on the ray theta to the ground, radial and tangential in the polar frame,
+/// and axial (z) on a 3-D solid rim (the beam and plane-stress rims leave z and the tilts to
+/// the ring body's lumped supports).
 struct RingSupport {
   double theta = 0;         ///< [rad]
   double radius = 0;        ///< attachment radius (carried rigidly by the section) [m]
@@ -45,6 +47,8 @@ struct RingSupport {
   double k_tangential = 0;  ///< [N/m]
   double c_radial = 0;      ///< [N s/m]
   double c_tangential = 0;  ///< [N s/m]
+  double k_axial = 0;       ///< [N/m], 3-D solid rims
+  double c_axial = 0;       ///< [N s/m], 3-D solid rims
 };
 
 /// A continuous elastic foundation on the outer surface (radius `radius`), per unit length of
@@ -53,6 +57,7 @@ struct RingFoundation {
   double radius = 0;
   double k_radial = 0;
   double k_tangential = 0;
+  double k_axial = 0;  ///< 3-D solid rims
 };
 
 /// A reduced ring (doc/theory.md §14, "Reduced ring"): the lowest modes of the supported rim,
@@ -67,9 +72,10 @@ struct RingBasis {
 };
 
 /// The FE ring that replaces the in-plane motion (x, y, rz) of a ring body when the model
-/// uses `model.ring: fe`. The body keeps its out-of-plane axes (z, tilts) as a rigid body.
-/// The rim is the beam circle `mesh`, or, when `solid` is set, a plane-stress mesh of the
-/// toothed ring (solid_rim.hpp; then `mesh` is not used).
+/// uses `model.ring: fe`. The body keeps its out-of-plane axes (z, tilts) as a rigid body,
+/// except on a 3-D solid rim, which carries all six.
+/// The rim is the beam circle `mesh`, or, when `solid` is set, a plane-stress or 3-D mesh of
+/// the toothed ring (solid_rim.hpp; then `mesh` is not used).
 struct FlexibleRing {
   int body = -1;  ///< the ring body it replaces in-plane
   RingMesh mesh;
@@ -87,8 +93,10 @@ struct FlexibleRing {
 
   bool reduced() const { return retained_modes > 0; }
   bool is_solid() const { return solid != nullptr; }
-  /// DOFs the ring adds to the model: 3 per beam node, 2 per solid node, or one per retained
-  /// mode.
+  /// A 3-D solid rim: it also carries the ring body's z and tilts.
+  bool is_3d() const { return solid && solid->is_3d(); }
+  /// DOFs the ring adds to the model: 3 per beam node, 2 per plane-stress node, 3 per 3-D node,
+  /// or one per retained mode.
   int dof_count() const {
     if (reduced()) return retained_modes;
     return solid ? solid->dof_count() : 3 * mesh.elements;
@@ -96,11 +104,11 @@ struct FlexibleRing {
 };
 
 /// The ring's nodal displacements in the global vector q whose ring block starts at first (a
-/// beam rim: 3 N, w, u, psi per node; a solid rim: x, y per node): the block itself, or modes
+/// beam rim: 3 N, w, u, psi per node; a solid rim: x, y (, z) per node): the block itself, or modes
 /// eta for a reduced ring.
 Vec ring_nodal_displacements(const FlexibleRing& ring, int first, const Vec& q);
 
-/// A plane-stress rim's supports: for each support the indices into ring.solid->supports of
+/// A plane-stress or 3-D rim's supports: for each support the indices into ring.solid->supports of
 /// the nodes nearer its angle than any other support's. A support without a node is an
 /// std::invalid_argument naming it.
 std::vector<std::vector<int>> support_node_sets(const FlexibleRing& ring);

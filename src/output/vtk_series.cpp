@@ -214,12 +214,14 @@ VtkSeries::VtkSeries(std::string dir, std::string basename, std::vector<BodyShap
   m.bodies = std::move(bodies);
   m.meshes = std::move(meshes);
   for (const RingShape& r : rings) {
-    bool valid = r.points.size() >= 3 && !r.quads.empty();
-    for (const std::array<int, 4>& q : r.quads)
-      for (const int p : q) valid &= p >= 0 && p < static_cast<int>(r.points.size());
+    bool valid = r.points.size() >= 3 && !r.cells.empty();
+    for (const std::vector<int>& c : r.cells) {
+      valid &= c.size() == 4 || c.size() == 8;
+      for (const int p : c) valid &= p >= 0 && p < static_cast<int>(r.points.size());
+    }
     if (!valid)
       throw std::invalid_argument("VTK output: ring '" + r.name +
-                                  "' has an invalid shape (points, quadrangles)");
+                                  "' has an invalid shape (points, quadrangles or hexahedra)");
   }
   m.rings = std::move(rings);
   m.scale = displacement_scale;
@@ -361,10 +363,12 @@ vtkNew<vtkUnstructuredGrid> VtkSeries::Impl::build_ring(double time, const RingS
   }
   vtkNew<vtkUnstructuredGrid> grid;
   grid->SetPoints(points);
-  grid->Allocate(static_cast<vtkIdType>(shape.quads.size()));
-  for (const std::array<int, 4>& q : shape.quads) {
-    const vtkIdType ids[4] = {q[0], q[1], q[2], q[3]};
-    grid->InsertNextCell(VTK_QUAD, 4, ids);
+  grid->Allocate(static_cast<vtkIdType>(shape.cells.size()));
+  for (const std::vector<int>& c : shape.cells) {  // gmsh's hexahedron order is VTK's
+    vtkIdType ids[8];
+    for (std::size_t i = 0; i < c.size(); ++i) ids[i] = c[i];
+    grid->InsertNextCell(c.size() == 8 ? VTK_HEXAHEDRON : VTK_QUAD,
+                         static_cast<vtkIdType>(c.size()), ids);
   }
   grid->GetPointData()->AddArray(disp);
   for (const PointVectors& v : st.point_vectors) {
@@ -399,7 +403,7 @@ void VtkSeries::write(double time, const std::vector<BodyState>& bodies,
     throw std::invalid_argument("VTK output: " + std::to_string(rings.size()) +
                                 " ring states for " + std::to_string(m.rings.size()) + " rings");
   for (std::size_t r = 0; r < rings.size(); ++r) {
-    const std::size_t n = m.rings[r].points.size(), cells = m.rings[r].quads.size();
+    const std::size_t n = m.rings[r].points.size(), cells = m.rings[r].cells.size();
     const RingState& st = rings[r];
     bool fits = st.displacement.size() == n;
     for (const PointVectors& v : st.point_vectors) fits &= v.values.size() == n;

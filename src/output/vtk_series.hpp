@@ -46,8 +46,9 @@ struct MeshLink {
 /// outer fibres; a plane-stress rim: its mesh).
 struct RingShape {
   std::string name;
-  std::vector<Vec3> points;               ///< [m]
-  std::vector<std::array<int, 4>> quads;  ///< point indices, counter-clockwise
+  std::vector<Vec3> points;  ///< [m]
+  /// Point indices per cell: 4 a quadrangle (counter-clockwise), 8 a hexahedron (VTK order).
+  std::vector<std::vector<int>> cells;
 };
 
 /// Named per-point vectors or per-cell values of a rim's state.

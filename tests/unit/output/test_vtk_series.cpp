@@ -570,7 +570,7 @@ TEST_CASE("VtkSeries with an FE ring: a .vtm of the bodies and the rim, one conv
     for (const double r : {0.48, 0.52})
       rim.points.emplace_back(r * std::cos(2 * kPi * j / n), r * std::sin(2 * kPi * j / n), 0);
   for (int e = 0; e < n; ++e)
-    rim.quads.push_back({2 * e, 2 * ((e + 1) % n), 2 * ((e + 1) % n) + 1, 2 * e + 1});
+    rim.cells.push_back({2 * e, 2 * ((e + 1) % n), 2 * ((e + 1) % n) + 1, 2 * e + 1});
   const double scale = 20;
   VtkSeries series(dir.string(), "r", three_bodies(), two_meshes(), scale, {rim});
   hygear::output::RingState st;
@@ -619,7 +619,7 @@ TEST_CASE("VtkSeries with an FE ring: a .vtm of the bodies and the rim, one conv
   CHECK(grid->GetCellData()->GetArray("max_fibre_stress_Pa")->GetTuple1(5) == 5e6);
   // A shape whose quadrangles name missing points is refused.
   hygear::output::RingShape bad = rim;
-  bad.quads[3][2] = 2 * n;
+  bad.cells[3][2] = 2 * n;
   CHECK_THROWS_AS(
       VtkSeries((dir / "bad").string(), "r", three_bodies(), two_meshes(), scale, {bad}),
       std::invalid_argument);

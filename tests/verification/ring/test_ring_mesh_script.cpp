@@ -1,9 +1,11 @@
 // meshes/make_ring_mesh.py (Debian's python3-gmsh) generates 2-D and 3-D toothed rings that
 // the gmsh reader accepts with the groups a flexible ring needs: all cells quadrangles
 // (hexahedra), none inverted (the reader refuses those), the rim's area and volume those of the
-// geometry, the supports on the outer radius.
+// geometry, the flanks between tip and root, the supports on the outer radius at their angles,
+// the 3-D mesh centred axially.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -47,6 +49,29 @@ double hex_volume(const SolidMesh& m, const MeshCell& c) {
   return v;
 }
 
+// The groups lie where they should: every flank cell spans radii between tip and root (not an
+// arc of the tip or root circle), every support node on the outer circle within 2 deg of one
+// of the four supports (0, 90, 180, 270 deg).
+void check_groups(const SolidMesh& m, double ra, double rf, double ro) {
+  for (int c : m.group("flanks")->cells) {
+    double lo = 1e9, hi = 0;
+    for (int n : m.cells[static_cast<std::size_t>(c)].nodes) {
+      const double r = m.nodes[static_cast<std::size_t>(n)].head<2>().norm();
+      lo = std::min(lo, r), hi = std::max(hi, r);
+    }
+    CHECK(lo >= ra * (1 - 1e-9));
+    CHECK(hi <= rf * (1 + 1e-9));
+    CHECK(hi - lo > 1e-4);
+  }
+  for (int c : m.group("supports")->cells)
+    for (int n : m.cells[static_cast<std::size_t>(c)].nodes) {
+      const Vec3& p = m.nodes[static_cast<std::size_t>(n)];
+      CHECK(p.head<2>().norm() == Approx(ro).epsilon(1e-6));
+      const double deg = std::atan2(p.y(), p.x()) * 180 / kPi;
+      CHECK(std::abs(std::remainder(deg, 90.0)) <= 2 + 1e-6);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("the ring mesh script makes meshes the reader accepts", "[ring][gmsh]") {
@@ -62,9 +87,7 @@ TEST_CASE("the ring mesh script makes meshes the reader accepts", "[ring][gmsh]"
   }
   CHECK(area > rim_area + 0.35 * teeth_band);
   CHECK(area < rim_area + 0.65 * teeth_band);
-  for (int c : plane.group("supports")->cells)
-    for (int n : plane.cells[static_cast<std::size_t>(c)].nodes)
-      CHECK(plane.nodes[static_cast<std::size_t>(n)].head<2>().norm() == Approx(ro).epsilon(1e-6));
+  check_groups(plane, ra, rf, ro);
   CHECK(plane.group("flanks")->cells.size() >= 60);  // two flanks per tooth at least
 
   const SolidMesh solid = generate(script, 3);
@@ -75,7 +98,9 @@ TEST_CASE("the ring mesh script makes meshes the reader accepts", "[ring][gmsh]"
     volume += hex_volume(solid, cell);
   }
   CHECK(volume == Approx(area * 0.05).epsilon(0.01));  // the face width
-  for (int c : solid.group("supports")->cells)
-    for (int n : solid.cells[static_cast<std::size_t>(c)].nodes)
-      CHECK(solid.nodes[static_cast<std::size_t>(n)].head<2>().norm() == Approx(ro).epsilon(1e-6));
+  check_groups(solid, ra, rf, ro);
+  double zlo = 1, zhi = -1;  // centred on the mid-plane
+  for (const Vec3& p : solid.nodes) zlo = std::min(zlo, p.z()), zhi = std::max(zhi, p.z());
+  CHECK(zlo == Approx(-0.025).epsilon(1e-9));
+  CHECK(zhi == Approx(0.025).epsilon(1e-9));
 }

@@ -42,7 +42,7 @@ TEST_CASE("a beam rim in VTK: each fibre point moves by w e_r + (u + psi o) e_th
   const output::RingState state = ring_state(system, 0, q);
   const int N = ring.mesh.elements, first = system.dofs().ring_first(0);
   REQUIRE(shape.points.size() == 2u * N);
-  REQUIRE(shape.quads.size() == static_cast<std::size_t>(N));
+  REQUIRE(shape.cells.size() == static_cast<std::size_t>(N));
   REQUIRE(state.displacement.size() == shape.points.size());
   const double half = 0.005;
   for (int j = 0; j < N; ++j)
@@ -54,7 +54,7 @@ TEST_CASE("a beam rim in VTK: each fibre point moves by w e_r + (u + psi o) e_th
       CHECK((state.displacement[2 * j + side] - (w * er + (u + psi * o) * et)).norm() < 1e-18);
     }
   for (const output::CellValues& v : state.cell_values)
-    CHECK(v.values.size() == shape.quads.size());
+    CHECK(v.values.size() == shape.cells.size());
 }
 
 TEST_CASE("a plane-stress rim in VTK: its mesh, the nodes' displacements, cell stresses",
@@ -78,14 +78,14 @@ TEST_CASE("a plane-stress rim in VTK: its mesh, the nodes' displacements, cell s
   const output::RingShape shape = ring_shape(system, 0);
   const output::RingState state = ring_state(system, 0, q);
   REQUIRE(shape.points.size() == s.mesh.nodes.size());
-  REQUIRE(shape.quads.size() == s.cells.size());
+  REQUIRE(shape.cells.size() == s.cells.size());
   for (std::size_t j = 0; j < s.mesh.nodes.size(); ++j)
     CHECK((state.displacement[j] - Vec3(e * s.mesh.nodes[j].x(), 0, 0)).norm() < 1e-18);
   const double sxx = s.youngs_modulus * e / (1 - s.poisson_ratio * s.poisson_ratio);
   const double vm = sxx * std::sqrt(1 - s.poisson_ratio + s.poisson_ratio * s.poisson_ratio);
   bool found = false;
   for (const output::CellValues& v : state.cell_values) {
-    REQUIRE(v.values.size() == shape.quads.size());
+    REQUIRE(v.values.size() == shape.cells.size());
     if (v.name != "von_mises_stress_Pa") continue;
     found = true;
     for (const double x : v.values) CHECK(x == Approx(vm).epsilon(1e-9));

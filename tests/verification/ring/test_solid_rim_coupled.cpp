@@ -137,7 +137,7 @@ TEST_CASE("the plane-stress contact row moves a rigid rim as the rigid ring's pi
     for (const double nx : {0.6, -0.6}) {
       const Vec3 n(nx, std::sqrt(1 - nx * nx), 0);
       const int pair =
-          solid_contact_row(rim, theta, rp, n.x(), n.y(), 0, size, dofs.data(), g.data());
+          solid_contact_row(rim, theta, rp, n, 0, size, dofs.data(), g.data(), nullptr);
       CHECK(pair >= 0);
       double sum = 0, moved = 0;
       for (int k = 0; k < size; ++k) {

@@ -1,0 +1,207 @@
+// Requirement (issue 10): a 3-D hexahedral mesh of the toothed ring (meshes/make_ring_mesh.py
+// --dim 3) coupled at the moving planet contacts through consistent weights over the flank
+// surfaces, the rim carrying the ring body's six DOFs. A very stiff rim reproduces the rigid
+// ring with the same mass, inertia and supports in the full DOF set (Lin & Parker 1999
+// frequencies with axial and tilt modes, static load sharing); the contact row and the twist
+// row move a rigid rim exactly as the rigid ring's pitch point and tilt; three planets around
+// a floating sun share equally on a steel rim; the Newton-matrix strategies agree.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "analyses/modal_analysis.hpp"
+#include "analyses/static_analysis.hpp"
+#include "assembly/solid_rim_elements.hpp"
+#include "support/case_text.hpp"
+#include "support/planetary_cases.hpp"
+#include "support/ring_mesh_script.hpp"
+#include "support/transient_checks.hpp"
+
+using namespace hygear;
+
+namespace {
+
+// The Lin & Parker ring (base radius 0.1375 m, 24.6 deg) with 30 teeth, a rim of 15 mm on six
+// supports, 20 mm wide, two hexahedra across the face; meshed once for the whole file.
+struct LinParkerRim3d {
+  test::RingMeshScript script;
+  std::string file = script.file(
+      "--teeth 30 --module 0.0100817 --pressure-angle 24.6 --rim 0.015 --supports 6 --dim 3 "
+      "--face-width 0.02 --layers 1 --size 0.03");
+};
+const std::string& rim_file() {
+  static LinParkerRim3d r;
+  return r.file;
+}
+
+constexpr double kDensity = 7850, kSupport = 1e8 / 6, kAxial = 1e8 / 6;
+
+std::string solid_ring(double youngs, int supports = 6) {
+  std::ostringstream y;
+  y.precision(17);
+  y << "flexible_rings:\n  - body: ring\n    rim: solid\n    mesh: " << rim_file()
+    << "\n    youngs_modulus: " << youngs << "\n    density: " << kDensity
+    << "\n    supports: {count: " << supports << ", radial: " << kSupport
+    << ", tangential: " << kSupport << ", axial: " << kAxial << "}\n";
+  return y.str();
+}
+
+// Rigid-body motions of the rim's nodes about the origin: columns x, y, z, rx, ry, rz.
+Mat rigid_modes(const SolidRim& rim) {
+  const int n = static_cast<int>(rim.mesh.nodes.size());
+  Mat T = Mat::Zero(3 * n, 6);
+  for (int j = 0; j < n; ++j) {
+    T.block<3, 3>(3 * j, 0).setIdentity();
+    for (int a = 0; a < 3; ++a)
+      T.block<3, 1>(3 * j, 3 + a) = Vec3::Unit(a).cross(rim.mesh.nodes[j]);
+  }
+  return T;
+}
+
+// The rigid ring equivalent to the rim: T^T M T of its cells and T^T K T of its supports (the
+// rigid motions strain no cell), diagonal up to the mesh's small asymmetry (checked).
+std::vector<std::string> rigid_equivalent(const GearSystem& fe) {
+  const FlexibleRing& ring = fe.model().flexible_rings[0];
+  std::vector<Element> els;
+  add_solid_rim_elements(ring, 0, 0, "ring", els);
+  const Mat T = rigid_modes(*ring.solid);
+  Mat M = Mat::Zero(6, 6), K = Mat::Zero(6, 6);
+  for (const Element& e : els) {
+    Mat Te(e.dofs.size(), 6);
+    for (std::size_t i = 0; i < e.dofs.size(); ++i) Te.row(i) = T.row(e.dofs[i]);
+    if (e.m.size()) M += Te.transpose() * e.m * Te;
+    if (e.kind == ElementKind::RingSupport) K += Te.transpose() * e.k * Te;
+  }
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (i != j) {
+        INFO("rigid equivalent entry " << i << ", " << j);
+        CHECK(std::abs(M(i, j)) < 2e-4 * std::sqrt(M(i, i) * M(j, j)));
+        CHECK(std::abs(K(i, j)) < 2e-4 * std::sqrt(K(i, i) * K(j, j)));
+      }
+  CHECK(M(0, 0) == Approx(ring.solid->mass()).epsilon(1e-12));
+  std::ostringstream s;
+  s.precision(17);
+  auto set = [&](const std::string& key, double v) {
+    s.str("");
+    s << key << "=" << v;
+    return s.str();
+  };
+  return {set("bodies.ring.mass", M(0, 0)),
+          set("bodies.ring.inertia", M(5, 5)),
+          set("bodies.ring.transverse_inertia", 0.5 * (M(3, 3) + M(4, 4))),
+          set("bearings.ring-support.radial", 0.5 * (K(0, 0) + K(1, 1))),
+          set("bearings.ring-support.axial", K(2, 2)),
+          set("bearings.ring-support.tilt", 0.5 * (K(3, 3) + K(4, 4))),
+          set("bearings.ring-support.torsion", K(5, 5))};
+}
+
+ModalResult modes_of(const GearSystem& system, int count) {
+  ModalSettings s;
+  s.method = system.dofs().size() > 100 ? "shift-invert" : "dense";
+  s.count = system.dofs().size() > 100 ? count : 0;
+  return compute_modes(system, Configuration::initial(system.model()), s);
+}
+
+StaticState equilibrium(const GearSystem& system, double carrier_deg = 0) {
+  Configuration config = Configuration::initial(system.model());
+  config.carrier_angle[0] = carrier_deg * kPi / 180;
+  return solve_static(system, config, system.body_rotations(0.0), StaticSettings{});
+}
+
+}  // namespace
+
+TEST_CASE("a very stiff 3-D rim reproduces the rigid ring in the full DOF set (Lin & Parker)",
+          "[ring][solid3d][verification]") {
+  // E 1e5 times steel: the rim's own modes far above the gear modes. The full set: axial and
+  // tilt modes too, the ring's tilts coupled to the planets' through the contacts' twist rows.
+  const std::string yaml =
+      test::lin_parker_loaded(false, "full", ", position_errors: [{tangential: 2.0e-5}, {}, {}]") +
+      solid_ring(2e16);
+  const GearSystem fe(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  REQUIRE(fe.dofs().lumped_size() == 30);  // the ring body's six are the rim's
+  const GearSystem rigid(test::case_from_yaml(yaml, rigid_equivalent(fe)).model);
+  REQUIRE(rigid.dofs().size() == 36);
+  const ModalResult mr = modes_of(rigid, 0), mf = modes_of(fe, 40);
+  // Measured: the 35 non-zero frequencies within 1.6e-4 (the worst the ring's tilt pair at
+  // 6.7 kHz), the rim's first own mode at 104 kHz; mesh forces within 1e-5.
+  for (int m = 1; m < 36; ++m) {
+    INFO("mode " << m + 1 << ": rigid " << mr.frequencies_hz(m) << " Hz, 3-D rim "
+                 << mf.frequencies_hz(m) << " Hz");
+    CHECK(mf.frequencies_hz(m) == Approx(mr.frequencies_hz(m)).epsilon(5e-4));
+  }
+  CHECK(mf.frequencies_hz(36) > 2 * mr.frequencies_hz(35));  // the rim's first own mode
+  // Static load sharing with the pin error, at a carrier angle between teeth.
+  for (const double angle : {0.0, 4.1}) {
+    const StaticState sr = equilibrium(rigid, angle), sf = equilibrium(fe, angle);
+    for (std::size_t m = 0; m < sr.mesh_force.size(); ++m) {
+      INFO("carrier " << angle << " deg, mesh " << m << ": rigid " << sr.mesh_force[m]
+                      << " N, 3-D rim " << sf.mesh_force[m] << " N");
+      CHECK(sf.mesh_force[m] == Approx(sr.mesh_force[m]).epsilon(5e-4));
+    }
+  }
+}
+
+TEST_CASE("the 3-D contact and twist rows move a rigid rim as the rigid ring's pitch point",
+          "[ring][solid3d]") {
+  const GearSystem fe(
+      test::case_from_yaml(test::lin_parker_loaded(false, "full") + solid_ring(2.06e11),
+                           {"model.ring=fe"})
+          .model);
+  const SolidRim& rim = *fe.model().flexible_rings[0].solid;
+  const int size = solid_contact_size(rim);
+  std::vector<int> dofs(size);
+  std::vector<double> g(size), h(size);
+  const double rp = 0.1375 / std::cos(24.6 * kPi / 180);
+  const Vec3 u0(3e-6, -1e-6, 2e-6), omega(-4e-5, 3e-5, 2e-5);
+  for (const double theta : {0.0, 0.05, 1.0, 2.5, 6.2})
+    for (const double nx : {0.6, -0.6}) {
+      const Vec3 n = Vec3(nx, 0.7, 0.25).normalized();  // a helical normal
+      const int pair =
+          solid_contact_row(rim, theta, rp, n, 0, size, dofs.data(), g.data(), h.data());
+      CHECK(pair >= 0);
+      double sum = 0, moved = 0, twisted = 0;
+      for (int k = 0; k < size; ++k) {
+        const int node = dofs[k] / 3, axis = dofs[k] % 3;
+        const Vec3 d = u0 + omega.cross(rim.mesh.nodes[node]);
+        moved += g[k] * d(axis), twisted += h[k] * d(axis), sum += g[k] * n(axis);
+      }
+      const Vec3 c(rp * std::cos(theta), rp * std::sin(theta), 0);
+      INFO("theta " << theta << ", n_x " << nx);
+      CHECK(sum == Approx(1.0).epsilon(1e-12));  // a translation along n moves it by 1
+      CHECK(moved == Approx(n.dot(u0 + omega.cross(c))).epsilon(1e-10));
+      CHECK(twisted == Approx(omega.dot(Vec3::UnitZ().cross(n))).epsilon(1e-10));
+    }
+}
+
+TEST_CASE("three planets around a floating sun share equally on a 3-D rim",
+          "[ring][solid3d][verification]") {
+  const std::string yaml =
+      test::lin_parker_loaded(true, "planar", ", position_errors: [{tangential: 1.5e-5}, {}, {}]") +
+      solid_ring(2.06e11, 5);
+  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  for (const double angle : {0.0, 7.3}) {
+    const StaticState s = equilibrium(system, angle);
+    for (bool c : s.in_contact) REQUIRE(c);
+    const StageSharing sh = stage_sharing(system.model(), 0, s);
+    INFO("carrier " << angle << " deg");
+    CHECK(sh.sun_planet == Approx(1.0).epsilon(1e-8));
+    CHECK(sh.ring_planet == Approx(1.0).epsilon(1e-8));
+  }
+}
+
+TEST_CASE("the Newton-matrix strategies agree on a 3-D rim", "[ring][solid3d]") {
+  // A coarse 12-tooth rim on a foundation (radial, tangential and axial), the contacts moving
+  // across flank pairs (43 deg of carrier: 60 steps at 6000 rpm), the full DOF set.
+  static test::RingMeshScript script;
+  static const std::string file = script.file(
+      "--teeth 12 --module 0.0252043 --pressure-angle 24.6 --rim 0.015 --dim 3 --size 0.05 "
+      "--face-width 0.02 --layers 1");
+  std::string yaml = test::lin_parker_loaded(false, "full") +
+                     "flexible_rings:\n  - body: ring\n    rim: solid\n    mesh: " + file +
+                     "\n    foundation: {radial: 1.0e9, tangential: 1.0e9, axial: 1.0e9}\n";
+  yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 6000");
+  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  test::check_strategies_agree(system, {"refactor", "low-rank"}, 60, 2e-5, 1e-10);
+}
