@@ -51,7 +51,8 @@ add_subdirectory(benchmarks)  # benchmarks: built, not registered with ctest
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
   add_subdirectory(studies)
 endif()
-# The bundled plane-stress ring meshes (meshes/*-ring-2d.msh) pass `check` with their cases.
+# The bundled plane-stress and 3-D ring meshes (meshes/*-ring-2d.msh, *-ring-3d.msh) pass
+# `check` with their cases.
 # 25 000-DOF rims: label "heavy", left out of the sanitizer pass, whose lighter plane-stress
 # tests (tests/verification/ring, tests/cli/input_errors) run the same code.
 foreach(_case wtg-1.5mw grc-750kw)
@@ -59,4 +60,9 @@ foreach(_case wtg-1.5mw grc-750kw)
            COMMAND $<TARGET_FILE:hygear> check ${PROJECT_SOURCE_DIR}/cases/${_case} --ring fe
                    --set flexible_rings.0.rim=plane_stress --quiet)
   set_tests_properties(cases/plane-stress-rim:${_case} PROPERTIES LABELS heavy TIMEOUT 600)
+  # And the 3-D rims (meshes/*-ring-3d.msh, 84 000 DOFs).
+  add_test(NAME cases/solid-rim:${_case}
+           COMMAND $<TARGET_FILE:hygear> check ${PROJECT_SOURCE_DIR}/cases/${_case} --ring fe
+                   --set flexible_rings.0.rim=solid --quiet)
+  set_tests_properties(cases/solid-rim:${_case} PROPERTIES LABELS heavy TIMEOUT 600)
 endforeach()

@@ -114,12 +114,16 @@ flexible_rings:                              # the FE ring, used with --ring fe 
                                              #   teeth mass from the stage [derived]
     youngs_modulus: 2.06e11                  # [assumed] steel
     poisson_ratio: 0.3
-    supports: {count: 24, radial: 1.4e9, tangential: 1.4e9}  # [assumed] 24 bolts to the housing
+    supports: {count: 24, radial: 1.4e9, tangential: 1.4e9, axial: 1.4e9}
+                                             # [assumed] 24 bolts to the housing
                                              #   on the outer surface (wtg-1.5mw / lambda);
                                              #   elements: 145 [derived], prime to the 99 teeth
     mesh: ../../meshes/grc-750kw-ring-2d.msh       # the toothed ring in plane stress (meshes/
                                              #   make_case_meshes.sh), used with
                                              #   --set flexible_rings.0.rim=plane_stress
+    mesh_3d: ../../meshes/grc-750kw-ring-3d.msh    # the same in 3-D hexahedra, used with
+                                             #   --set flexible_rings.0.rim=solid (the axial
+                                             #   support stiffness acts on it alone)
 
 bearings:
   # radial: 5 MW GRC-scaled set (carrier 2 x 1.1e9, parallel-stage gear 2.03e9, pinion

@@ -108,12 +108,16 @@ flexible_rings:                              # the FE ring, used with --ring fe 
                                              #   width and teeth mass from the stage [derived]
     youngs_modulus: 2.06e11                  # [assumed] steel
     poisson_ratio: 0.3
-    supports: {count: 24, radial: 2.0e9, tangential: 2.0e9}  # [assumed] 24 bolts to the housing
+    supports: {count: 24, radial: 2.0e9, tangential: 2.0e9, axial: 2.0e9}
+                                             # [assumed] 24 bolts to the housing
                                              #   on the outer surface; elements: 145 [derived],
                                              #   the first count >= 144 prime to the 99 teeth
     mesh: ../../meshes/wtg-1.5mw-ring-2d.msh       # the toothed ring in plane stress (meshes/
                                              #   make_case_meshes.sh), used with
                                              #   --set flexible_rings.0.rim=plane_stress
+    mesh_3d: ../../meshes/wtg-1.5mw-ring-3d.msh    # the same in 3-D hexahedra, used with
+                                             #   --set flexible_rings.0.rim=solid (the axial
+                                             #   support stiffness acts on it alone)
 
 bearings:                                    # [scaled] GRC case (radial, axial) x lambda
   # damping [assumed]: 2 % of critical on the body's own mass, c = 2 (0.02) sqrt(k m)

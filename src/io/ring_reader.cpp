@@ -77,14 +77,11 @@ void read_section(YamlMap& m, const CaseBuilder& b, int body, double face_width,
 void read_supports(YamlMap& m, FlexibleRing& ring, double outer_radius) {
   // Axial springs hold a 3-D rim's z and tilts; the other rims leave those to the ring body.
   const bool solid_3d = ring.is_3d();
-  auto axial = [&](YamlMap& map, const char* unit) {
+  auto axial = [&](YamlMap& map, const char* unit) {  // described for every rim, used by one
     const double k = map.number("axial", 0, Sign::NonNegative, unit);
-    if (k > 0 && !solid_3d)
-      log::warn(map.path() +
-                ".axial: acts on a 3-D solid rim only (rim: solid); this rim's "
-                "axial motion and tilts are the ring body's");
     return solid_3d ? k : 0.0;
   };
+
   if (auto sp = m.map("supports")) {
     const int count = sp->integer("count", 0, 1, 100000);
     const double first = deg2rad(sp->number("first_angle_deg", 0, Sign::Any, "deg"));
@@ -140,12 +137,15 @@ void read_beam_rim(YamlMap& m, const CaseBuilder& b, double face_width, Flexible
   }
 }
 
-// A plane-stress (dimension 2) or 3-D solid (dimension 3) rim (key `mesh`): the toothed
-// ring's gmsh mesh, its material and, in 2-D, its face width (a 3-D mesh has its own).
+// A plane-stress (dimension 2) or 3-D solid (dimension 3) rim (key `mesh`, or `mesh_3d`): the
+// toothed ring's gmsh mesh, its material and, in 2-D, its face width (a 3-D mesh has its own).
 void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, int dimension,
                     FlexibleRing& ring, double& outer_radius) {
   auto rim = std::make_shared<SolidRim>();
-  std::filesystem::path file(m.required_text("mesh"));
+  // A 3-D rim's mesh is `mesh_3d` when given (a case may carry both meshes), else `mesh`.
+  const char* key = dimension == 3 && m.present("mesh_3d") ? "mesh_3d" : "mesh";
+  std::filesystem::path file(m.required_text(key));
+  m.text(dimension == 3 ? "mesh" : "mesh_3d", "");  // the other rim's, not used
   if (file.is_relative())
     file = (std::filesystem::path(b.model.source_file).parent_path() / file).lexically_normal();
   GmshRequirements req;
@@ -165,7 +165,7 @@ void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, int dim
   const CellType kind = dimension == 3 ? CellType::Hex8 : CellType::Quad4;
   for (const int c : rim->cells)
     if (rim->mesh.cells[c].type != kind)
-      m.fail("mesh", file.string() + ": group 'rim': element " +
+      m.fail(key, file.string() + ": group 'rim': element " +
                          std::to_string(rim->mesh.cells[c].tag) + " is a " +
                          cell_name(rim->mesh.cells[c].type) +
                          (dimension == 3 ? "; 3-D rims are 8-node hexahedra"
@@ -175,7 +175,7 @@ void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, int dim
   try {
     prepare_solid_rim(*rim);
   } catch (const std::invalid_argument& e) {
-    m.fail("mesh", file.string() + ": " + e.what());
+    m.fail(key, file.string() + ": " + e.what());
   }
   if (dimension == 3 && width_given && std::abs(given_width - rim->thickness) > 1e-6 * given_width)
     m.fail("face_width", "the 3-D mesh " + file.string() + " is " + std::to_string(rim->thickness) +
@@ -184,7 +184,7 @@ void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, int dim
   const int teeth = b.model.bodies[ring.body].teeth;
   const int spaces = static_cast<int>(rim->flanks[0].size());
   if (teeth > 0 && spaces != teeth)
-    m.fail("mesh", file.string() + ": the mesh has " + std::to_string(spaces) +
+    m.fail(key, file.string() + ": the mesh has " + std::to_string(spaces) +
                        " tooth spaces, the ring gear " + std::to_string(teeth) + " teeth");
   outer_radius = rim->outer_radius;
   ring.solid = std::move(rim);
@@ -233,7 +233,7 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
       read_solid_rim(m, b, face, kind == "solid" ? 3 : 2, ring, outer);
     } else {
       read_beam_rim(m, b, face, ring, outer);
-      m.text("mesh", "");  // the plane-stress alternative, not used
+      m.text("mesh", ""), m.text("mesh_3d", "");  // the meshed alternatives, not used
     }
     read_supports(m, ring, outer);
     if (ring.is_solid()) try {
