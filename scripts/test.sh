@@ -26,12 +26,12 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   cmake --build build-asan -j "$(nproc)"
   # The reduced paper studies (label "study") and the checks of the bundled 25 000-DOF ring
   # meshes (label "heavy") ran in the release pass; here they would take far longer and add no
-  # coverage beyond the lighter tests of the same code paths. So do four long numerical
+  # coverage beyond the lighter tests of the same code paths. So do five long numerical
   # verifications (40-60 s each here, the CI's budget) whose code lighter tests run under the
-  # sanitizers: the two undamped energy-drift runs (the strategies tests step the same loops),
+  # sanitizers: the three undamped energy-drift runs (the strategies tests step the same loops),
   # the hexahedral annulus convergence (the hexahedron's own tests), the whole-overlap-ratio
   # Fourier sums, and the 100 000-body reader scaling guard (a timing guard, meaningless here).
-  slow='the energy does not drift|a solid annulus lies just above|a whole overlap ratio gives'
+  slow='does not drift|a solid annulus lies just above|a whole overlap ratio gives'
   slow+='|100 000 bodies and shafts are read'
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --output-on-failure -j "$(nproc)" -LE "study|heavy" -E "$slow")

@@ -189,3 +189,87 @@ TEST_CASE("bad plane-stress rim meshes: exit 2 naming the mesh file and the enti
                        {f, "98 tooth spaces", "99 teeth"});
   }
 }
+
+namespace {
+
+// The mesh file's text with every node moved axially by dz [m] (the coordinate rows of
+// $Nodes: after each entity block's header "dim tag parametric count", count tag rows, then
+// count rows "x y z").
+std::string shifted_axially(const std::string& text, double dz) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  out.precision(17);
+  std::string line;
+  bool nodes = false;
+  long tags = 0, coords = 0, pending = 0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (line == "$Nodes")
+      nodes = true, first = true;
+    else if (line == "$EndNodes")
+      nodes = false;
+    else if (nodes && first)
+      first = false;  // numEntityBlocks numNodes minTag maxTag
+    else if (nodes && tags == 0 && coords == 0) {
+      std::istringstream h(line);
+      long dim, entity, parametric;
+      h >> dim >> entity >> parametric >> pending;
+      tags = coords = pending;
+    } else if (nodes && tags > 0) {
+      --tags;
+    } else if (nodes && coords > 0) {
+      std::istringstream c(line);
+      double x, y, z;
+      c >> x >> y >> z;
+      out << x << " " << y << " " << z + dz << "\n";
+      --coords;
+      continue;
+    }
+    out << line << "\n";
+  }
+  return out.str();
+}
+
+CliResult check_solid(const TempDir& dir, const std::string& text,
+                      const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {"--ring", "fe", "--set", "flexible_rings.0.rim=solid"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return check(dir, text, args);
+}
+
+}  // namespace
+
+TEST_CASE("bad 3-D rim input: exit 2 naming the mesh file, the key and the entity",
+          "[cli][input][ring][gmsh]") {
+  TempDir dir;
+  const std::string coarse = generated(
+      dir, "ring3d.msh",
+      "--teeth 99 --module 0.0140714 --pressure-angle 20.1587 --rim 0.041853 --supports 24 "
+      "--dim 3 --size 0.08 --face-width 0.31739 --layers 1");
+  const std::string mesh = "flexible_rings.0.mesh_3d=" + coarse;
+  SECTION("a 2-D mesh where the rim is solid") {
+    const std::string flat = std::string(HYGEAR_SOURCE_DIR) + "/meshes/wtg-1.5mw-ring-2d.msh";
+    expect_input_error(check_solid(dir, baseline(), {"--set", "flexible_rings.0.mesh_3d=" + flat}),
+                       "error: " + flat, {"3-D mesh is needed", "2-D"});
+  }
+  SECTION("a 3-D mesh off the ring's mid-plane") {
+    const std::string f = dir / "shifted.msh";
+    write_text(f, shifted_axially(read_text(coarse), 0.01));
+    expect_input_error(
+        check_solid(dir, baseline(), {"--set", "flexible_rings.0.mesh_3d=" + f}),
+        "error: command line: key 'flexible_rings.0.mesh_3d': ", {f, "centre it axially", "z = 0"});
+  }
+  SECTION("no axial stiffness to hold the rim") {
+    const std::string text = replace_once(baseline(), ", axial: 2.0e9}", "}");
+    expect_input_error(check_solid(dir, text, {"--set", mesh}),
+                       error_prefix(dir / "case.yaml", line_of(text, "    supports: {count: 24"),
+                                    "flexible_rings.0.supports"),
+                       {"axial stiffness", "supports.axial", "foundation.axial"});
+  }
+  SECTION("a face width other than the mesh's") {
+    expect_input_error(
+        check_solid(dir, baseline(), {"--set", mesh, "--set", "flexible_rings.0.face_width=0.2"}),
+        "error: command line: key 'flexible_rings.0.face_width': ",
+        {"0.317", "wide axially", "leave face_width out"});
+  }
+}

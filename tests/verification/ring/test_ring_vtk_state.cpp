@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 
 #include "analyses/ring_results.hpp"
 #include "assembly/ring_beam.hpp"
@@ -105,6 +106,58 @@ TEST_CASE("a plane-stress rim in VTK: its mesh, the nodes' displacements, cell s
     CHECK(b.stress_angle == a.stress_angle);
     CHECK(b.radial_angle == a.radial_angle);
   }
+}
+
+TEST_CASE("a 3-D rim in VTK: hexahedra, the nodes' 3-D displacements, cell stresses",
+          "[ring][vtk][solid3d]") {
+  test::RingMeshScript script;
+  const std::string mesh = script.file(
+      "--teeth 12 --module 0.0252043 --pressure-angle 24.6 --rim 0.015 --dim 3 --size 0.05 "
+      "--face-width 0.02 --layers 1");
+  const std::string rim = "flexible_rings:\n  - body: ring\n    rim: solid\n    mesh: " + mesh +
+                          "\n    foundation: {radial: 1.0e9, tangential: 1.0e9, axial: 1.0e9}\n";
+  const GearSystem system(
+      test::case_from_yaml(test::lin_parker_loaded(false) + rim, {"model.ring=fe"}).model);
+  const SolidRim& s = *system.model().flexible_rings[0].solid;
+  const int first = system.dofs().ring_first(0);
+  const output::RingShape shape = ring_shape(system, 0);
+  REQUIRE(shape.points.size() == s.mesh.nodes.size());
+  REQUIRE(shape.cells.size() == s.cells.size());
+  for (const std::vector<int>& c : shape.cells) CHECK(c.size() == 8);
+  // A uniform axial strain e: sigma_zz = (lambda + 2 mu) e, sigma_rr = sigma_tt = lambda e,
+  // von Mises 2 mu e, energy density (lambda + 2 mu) e^2 / 2, in every cell.
+  const double E = s.youngs_modulus, nu = s.poisson_ratio, e = 1e-5;
+  const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+  Vec q = Vec::Zero(system.dofs().size());
+  for (std::size_t j = 0; j < s.mesh.nodes.size(); ++j)
+    q(first + 3 * j + 2) = e * s.mesh.nodes[j].z();
+  const output::RingState state = ring_state(system, 0, q);
+  for (std::size_t j = 0; j < s.mesh.nodes.size(); ++j)
+    CHECK((state.displacement[j] - Vec3(0, 0, e * s.mesh.nodes[j].z())).norm() < 1e-18);
+  const std::map<std::string, double> expected = {
+      {"axial_stress_Pa", (lambda + 2 * mu) * e},
+      {"radial_stress_Pa", lambda * e},
+      {"hoop_stress_Pa", lambda * e},
+      {"von_mises_stress_Pa", 2 * mu * e},
+      {"strain_energy_density_J_per_m3", 0.5 * (lambda + 2 * mu) * e * e}};
+  std::size_t found = 0;
+  for (const output::CellValues& v : state.cell_values) {
+    REQUIRE(v.values.size() == shape.cells.size());
+    const auto it = expected.find(v.name);
+    if (it == expected.end()) continue;
+    ++found;
+    INFO(v.name);
+    for (const double x : v.values) CHECK(x == Approx(it->second).epsilon(1e-9));
+  }
+  CHECK(found == expected.size());
+  CHECK(ring_peaks(system, 0, q).stress == Approx(2 * mu * e).epsilon(1e-9));
+  RingPeakMonitor monitor(system, 0);
+  const Vec random = random_state(system.dofs().size());
+  const RingPeaks a = ring_peaks(system, 0, random), b = monitor.peaks(random);
+  CHECK(b.stress == Approx(a.stress).epsilon(1e-12));
+  CHECK(b.radial == Approx(a.radial).epsilon(1e-12));
+  CHECK(b.stress_angle == a.stress_angle);
+  CHECK(b.radial_angle == a.radial_angle);
 }
 
 TEST_CASE("the transient's ring monitor gives the beam rim's peaks, full and reduced", "[ring]") {

@@ -205,3 +205,25 @@ TEST_CASE("the Newton-matrix strategies agree on a 3-D rim", "[ring][solid3d]") 
   const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
   test::check_strategies_agree(system, {"refactor", "low-rank"}, 60, 2e-5, 1e-10);
 }
+
+TEST_CASE(
+    "undamped, constant torque, contacts moving over the flank surfaces: the energy of a "
+    "3-D rim does not drift",
+    "[ring][solid3d][verification]") {
+  // As the plane-stress rim's test (test_solid_rim_coupled.cpp), on the coarse 12-tooth rim in
+  // 3-D (the full DOF set: twist rows, axial foundation): Newmark average acceleration, contact
+  // kept, 600 steps per carrier revolution (50 per flank pair), five revolutions. Measured:
+  // E(k T) - E(0) = 1.1e-6 .. 6.7e-6 J, at most 1.03e-4 of the strain energy, rising and
+  // falling again (slope 8.3e-6 of it per revolution), as on the plane-stress rim.
+  static test::RingMeshScript script;
+  static const std::string file = script.file(
+      "--teeth 12 --module 0.0252043 --pressure-angle 24.6 --rim 0.015 --dim 3 --size 0.05 "
+      "--face-width 0.02 --layers 1");
+  std::string yaml = test::lin_parker_loaded(false, "full") +
+                     "flexible_rings:\n  - body: ring\n    rim: solid\n    mesh: " + file +
+                     "\n    foundation: {radial: 1.0e9, tangential: 1.0e9, axial: 1.0e9}\n";
+  yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 600");
+  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  const test::EnergyDrift e = test::energy_drift(system, 60.0 / 600, 600, 5);
+  test::check_energy(e, 2e-5, 2e-4);
+}
