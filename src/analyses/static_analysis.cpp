@@ -37,15 +37,41 @@ int held_dof(const GearSystem& system) {
 
 }  // namespace
 
-StaticState solve_static(const GearSystem& system, const Configuration& config,
-                         const std::vector<double>& body_rotation, const StaticSettings& settings) {
+struct StaticSolver::Solver {
+  std::unique_ptr<linsolve::SparseSolver> sparse;
+  bool analysed = false;
+};
+
+StaticSolver::StaticSolver(const GearSystem& system, const StaticSettings& settings)
+    : system_(system), settings_(settings), solver_(std::make_unique<Solver>()) {
   const Model& model = system.model();
   const Assembler& as = system.assembler();
-  const int n = system.dofs().size();
-  const int held = held_dof(system);
-  const int in = system.rotation_dof(model.loads.input->body);
+  held_ = held_dof(system);
+  input_ = system.rotation_dof(model.loads.input->body);
+  // The FE rings' elements never change; everything else may with the configuration.
+  std::vector<Element> els = as.elements(Configuration::initial(model));
+  const int nm = static_cast<int>(model.meshes.size());
+  for (std::size_t e = 0; e < els.size(); ++e) {
+    const bool fixed = els[e].kind == ElementKind::Ring || els[e].kind == ElementKind::RingSupport;
+    if (fixed) continue;
+    if (static_cast<int>(e) >= nm) varying_.push_back(static_cast<int>(e));
+    els[e].k.setZero();
+  }
+  as.assemble(els, constant_, nullptr);
+  solver_->sparse = linsolve::make_solver(settings.solver);
+}
+
+StaticSolver::~StaticSolver() = default;
+
+StaticState StaticSolver::solve(const Configuration& config,
+                                const std::vector<double>& body_rotation) {
+  const Model& model = system_.model();
+  const Assembler& as = system_.assembler();
+  const int n = system_.dofs().size();
   const std::vector<MeshCoupling> mcs = as.mesh_couplings(config);
   const std::size_t nm = mcs.size();
+  std::vector<Element> varying;
+  for (const int e : varying_) varying.push_back(as.element(e, config));
 
   StaticState s;
   s.mesh_error.resize(nm);
@@ -53,34 +79,43 @@ StaticState solve_static(const GearSystem& system, const Configuration& config,
     s.mesh_error[m] = model.meshes[m].error + mesh_position_error(model, static_cast<int>(m),
                                                                   mcs[m], config, body_rotation);
   s.in_contact.assign(nm, true);
-  auto solver = linsolve::make_solver(settings.solver);
-  bool analysed = false;
+  auto scatter = [](const Element& el, const std::vector<int>& slots, double* values) {
+    const int d = static_cast<int>(el.dofs.size());
+    for (int j = 0; j < d; ++j)
+      for (int i = 0; i < d; ++i) values[slots[j * d + i]] += el.k(i, j);
+  };
 
   for (s.iterations = 1; s.iterations <= kMaxActiveSetPasses; ++s.iterations) {
     std::vector<double> factor(nm);
     for (std::size_t m = 0; m < nm; ++m) factor[m] = s.in_contact[m] ? 1.0 : kSeparatedMeshFactor;
-    SpMat K;
-    as.assemble(as.elements(config, factor), K, nullptr);
+    SpMat K = constant_;
+    for (std::size_t m = 0; m < nm; ++m)
+      scatter(as.mesh_element(static_cast<int>(m), mcs[m], factor[m]),
+              as.mesh_slots(static_cast<int>(m), mcs[m]), K.valuePtr());
+    for (std::size_t v = 0; v < varying.size(); ++v)
+      scatter(varying[v], as.slots(varying_[v]), K.valuePtr());
     Vec f = Vec::Zero(n);
-    if (in >= 0) f(in) += model.loads.input->torque;
+    if (input_ >= 0) f(input_) += model.loads.input->torque;
     // Transmission errors load the meshes: K q = f + sum_m k_m e_m g_m.
     for (std::size_t m = 0; m < nm; ++m) {
       const double k = as.mesh_stiffness(static_cast<int>(m), mcs[m], factor[m]);
       for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i)
         f(mcs[m].dofs[i]) += k * s.mesh_error[m] * mcs[m].g(i);
     }
+    // The reaction on the held DOF needs its column of K (symmetric: its row) before holding.
+    const Vec held_column = K.col(held_);
+    const double f_held = f(held_);
     const SpMat K_full = K;
-    const Vec f_full = f;
-    hold_dof(K, f, held);
+    hold_dof(K, f, held_);
     try {
-      if (!analysed) solver->analyze_pattern(K), analysed = true;
-      solver->factorize(K);
+      if (!solver_->analysed) solver_->sparse->analyze_pattern(K), solver_->analysed = true;
+      solver_->sparse->factorize(K);
     } catch (const NumericalError& e) {
       throw NumericalError(std::string("static equilibrium: stiffness matrix is singular with ") +
-                           system.dofs().label(held) + " held (" + e.what() + "); " +
-                           describe_null_space(K_full, system.dofs()));
+                           system_.dofs().label(held_) + " held (" + e.what() + "); " +
+                           describe_null_space(K_full, system_.dofs()));
     }
-    s.q = solver->solve(f);
+    s.q = solver_->sparse->solve(f);
     if (!s.q.allFinite()) throw NumericalError("static equilibrium: solution is not finite");
 
     s.mesh_force.assign(nm, 0);
@@ -91,10 +126,10 @@ StaticState solve_static(const GearSystem& system, const Configuration& config,
       for (std::size_t i = 0; i < mcs[m].dofs.size(); ++i) d += mcs[m].g(i) * s.q(mcs[m].dofs[i]);
       s.mesh_deflection[m] = d;
       s.mesh_force[m] = as.mesh_stiffness(static_cast<int>(m), mcs[m], factor[m]) * d;
-      next[m] = !(settings.contact_loss && model.meshes[m].contact_loss) || d > 0;
+      next[m] = !(settings_.contact_loss && model.meshes[m].contact_loss) || d > 0;
     }
     // Reaction on the held DOF: R = K q - f (f: input torque and error loads).
-    s.output_torque = (K_full * s.q - f_full)(held);
+    s.output_torque = held_column.dot(s.q) - f_held;
     if (next == s.in_contact) {
       // Separated meshes transmit nothing (their regularising stiffness is numerical only).
       for (std::size_t m = 0; m < nm; ++m)
@@ -105,6 +140,11 @@ StaticState solve_static(const GearSystem& system, const Configuration& config,
   }
   throw NumericalError("static equilibrium: contact state did not settle after " +
                        std::to_string(kMaxActiveSetPasses) + " active-set passes");
+}
+
+StaticState solve_static(const GearSystem& system, const Configuration& config,
+                         const std::vector<double>& body_rotation, const StaticSettings& settings) {
+  return StaticSolver(system, settings).solve(config, body_rotation);
 }
 
 StageSharing stage_sharing(const Model& model, int stage, const StaticState& state) {
@@ -168,7 +208,8 @@ nlohmann::json run_static_analysis(GearSystem& system, const StaticSettings& set
   auto rotations_at = [&](double carrier_angle) {
     return system.body_rotations(carrier_angle / carrier_ratio);
   };
-  const StaticState s = solve_static(system, ref, rotations_at(settings.carrier_angle), settings);
+  StaticSolver solver(system, settings);
+  const StaticState s = solver.solve(ref, rotations_at(settings.carrier_angle));
   write_mesh_table(system, s, out_dir + "/static_mesh_forces.csv");
 
   nlohmann::json j;
@@ -219,8 +260,7 @@ nlohmann::json run_static_analysis(GearSystem& system, const StaticSettings& set
     double max_sp = 0, max_rp = 0, sum_sys = 0;
     for (int k = 0; k < steps; ++k) {
       const double phi = 2 * kPi * k / settings.revolution_steps;
-      const StaticState sk =
-          solve_static(system, system.configuration_at(phi), rotations_at(phi), settings);
+      const StaticState sk = solver.solve(system.configuration_at(phi), rotations_at(phi));
       const StageSharing sh = stage_sharing(model, 0, sk);
       std::vector<double> row = {rad2deg(phi), sx >= 0 ? sk.q(sx) : 0.0, sy >= 0 ? sk.q(sy) : 0.0,
                                  sh.sun_planet, sh.ring_planet};

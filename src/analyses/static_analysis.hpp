@@ -3,6 +3,7 @@
 // equilibrium of the elastic train under the input torque with the output rotation held,
 // gear and carrier errors entering as mesh transmission errors, and contact loss (a mesh
 // never pulls) resolved by an active-set iteration.
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -22,7 +23,32 @@ struct StaticState {
   int iterations = 0;        ///< active-set passes
 };
 
-/// One equilibrium at a configuration. body_rotation: nominal rotations (for runouts).
+/// Equilibria of one system at any configurations (a carrier-angle trajectory) at the cost of
+/// what changes between them: the elements that never change (an FE ring's cells, supports and
+/// foundation) are scattered onto the assembler's pattern once, and the sparse solver's symbolic
+/// analysis is done once; each equilibrium adds the meshes, bearings, shafts and carrier-frame
+/// terms at its configuration through their pattern slots, holds the output and factorises.
+class StaticSolver {
+ public:
+  StaticSolver(const GearSystem& system, const StaticSettings& settings);
+  ~StaticSolver();
+  StaticSolver(const StaticSolver&) = delete;
+  StaticSolver& operator=(const StaticSolver&) = delete;
+
+  /// One equilibrium at a configuration. body_rotation: nominal rotations (for runouts).
+  StaticState solve(const Configuration& config, const std::vector<double>& body_rotation);
+
+ private:
+  const GearSystem& system_;
+  StaticSettings settings_;
+  int held_ = -1, input_ = -1;
+  SpMat constant_;            ///< the unchanging elements on the pattern (values)
+  std::vector<int> varying_;  ///< indices of the other non-mesh elements
+  struct Solver;
+  std::unique_ptr<Solver> solver_;
+};
+
+/// One equilibrium at a configuration (a StaticSolver for one solve).
 StaticState solve_static(const GearSystem& system, const Configuration& config,
                          const std::vector<double>& body_rotation, const StaticSettings& settings);
 

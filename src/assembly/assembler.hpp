@@ -65,8 +65,10 @@ class Assembler {
   /// Resolved flank of a mesh (model value, or +1 when it is left to auto).
   int flank(int mesh) const;
 
- private:
+  /// The mesh's element (stiffness k (g g^T + b^2/12 h h^T) factor, damping) for its coupling.
   Element mesh_element(int mesh, const MeshCoupling& mc, double factor) const;
+
+ private:
   Element bearing_element(int bearing, const Configuration& config) const;
   Element shaft_element(int shaft, const Configuration& config) const;
   void add_carrier_frame_terms(const Configuration& config, std::vector<Element>& out) const;

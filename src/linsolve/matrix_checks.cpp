@@ -1,5 +1,7 @@
 #include "linsolve/matrix_checks.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace hygear::linsolve {
@@ -9,10 +11,36 @@ bool is_symmetric(const SpMat& A, double rel_tol) {
   if (A.nonZeros() == 0) return true;
   const double scale = A.coeffs().cwiseAbs().maxCoeff();
   if (scale == 0.0) return true;
-  const SpMat At = A.transpose();
-  const SpMat D = A - At;
-  if (D.nonZeros() == 0) return true;
-  return D.coeffs().cwiseAbs().maxCoeff() <= rel_tol * scale;
+  // Entry by entry against its mirror (binary search in the mirror's column; missing = 0),
+  // without forming A^T: this runs before every CHOLMOD factorisation.
+  const bool compressed = A.isCompressed();
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  auto column_end = [&](int j) {
+    return compressed ? outer[j + 1] : outer[j] + A.innerNonZeroPtr()[j];
+  };
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (int k = outer[j]; k < column_end(j); ++k) {
+      const int i = inner[k];
+      if (i <= j) continue;  // each pair once, from its lower entry; the diagonal is its own mirror
+      const int* begin = inner + outer[i];
+      const int* end = inner + column_end(i);
+      const int* at = std::lower_bound(begin, end, j);
+      const double mirror = at != end && *at == j ? value[at - inner] : 0.0;
+      if (std::abs(value[k] - mirror) > rel_tol * scale) return false;
+    }
+  // Upper entries without a lower mirror.
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (int k = outer[j]; k < column_end(j); ++k) {
+      const int i = inner[k];
+      if (i >= j || std::abs(value[k]) <= rel_tol * scale) continue;
+      const int* begin = inner + outer[i];
+      const int* end = inner + column_end(i);
+      const int* at = std::lower_bound(begin, end, j);
+      if (at == end || *at != j) return false;
+    }
+  return true;
 }
 
 bool all_finite(const SpMat& A) {

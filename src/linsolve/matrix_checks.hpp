@@ -8,7 +8,7 @@
 namespace hygear::linsolve {
 
 /// True when max|A - A^T| <= rel_tol * max|A| (an empty or all-zero matrix is symmetric).
-/// A must be square. Costs one transpose, O(nnz).
+/// False when A is not square. No allocation: each entry against its mirror, O(nnz log).
 bool is_symmetric(const SpMat& A, double rel_tol = 1e-10);
 
 /// True when every stored entry of A is finite.
