@@ -118,7 +118,8 @@ nlohmann::json model_summary_json(const GearSystem& system) {
            {"foundation_N_per_m2",
             rim.is_3d() ? nlohmann::json{f.foundation.k_radial, f.foundation.k_tangential,
                                          f.foundation.k_axial}
-                        : nlohmann::json{f.foundation.k_radial, f.foundation.k_tangential}}});
+                        : nlohmann::json{f.foundation.k_radial, f.foundation.k_tangential}},
+           {"foundation_fixed", f.foundation.fixed}});
       continue;
     }
     rings.push_back({{"body", m.bodies[f.body].name},
@@ -136,6 +137,7 @@ nlohmann::json model_summary_json(const GearSystem& system) {
                      {"mass_kg", ring_mass(f.mesh)},
                      {"supports", f.supports.size()},
                      {"foundation_N_per_m2", {f.foundation.k_radial, f.foundation.k_tangential}},
+                     {"foundation_fixed", f.foundation.fixed},
                      {"bubble", f.bubble}});
   }
   nlohmann::json j = {{"dofs", system.dofs().size()},
@@ -217,17 +219,19 @@ std::string model_summary_text(const GearSystem& system) {
     const RingSection& sec = f.mesh.section;
     if (f.is_solid()) {
       const SolidRim& rim = *f.solid;
-      std::snprintf(
-          line, sizeof line,
-          "\nFE ring %s: %s mesh %s, %zu %s, %zu nodes (%d DOFs from "
-          "%d), %zu tooth spaces, outer R = %.1f mm, E = %.4g Pa, mass %.4g kg, %zu "
-          "supports%s\n",
-          printable(m.bodies[f.body].name).c_str(), rim.is_3d() ? "3-D solid" : "plane-stress",
-          printable(rim.mesh.file).c_str(), rim.cells.size(),
-          rim.is_3d() ? "hexahedra" : "quadrangles", rim.mesh.nodes.size(), f.dof_count(),
-          system.dofs().ring_first(static_cast<int>(r)), rim.flanks[0].size(),
-          rim.outer_radius * 1e3, rim.youngs_modulus, rim.mass(), f.supports.size(),
-          f.foundation.k_radial > 0 || f.foundation.k_tangential > 0 ? " + foundation" : "");
+      std::snprintf(line, sizeof line,
+                    "\nFE ring %s: %s mesh %s, %zu %s, %zu nodes (%d DOFs from "
+                    "%d), %zu tooth spaces, outer R = %.1f mm, E = %.4g Pa, mass %.4g kg, %zu "
+                    "supports%s\n",
+                    printable(m.bodies[f.body].name).c_str(),
+                    rim.is_3d() ? "3-D solid" : "plane-stress", printable(rim.mesh.file).c_str(),
+                    rim.cells.size(), rim.is_3d() ? "hexahedra" : "quadrangles",
+                    rim.mesh.nodes.size(), f.dof_count(),
+                    system.dofs().ring_first(static_cast<int>(r)), rim.flanks[0].size(),
+                    rim.outer_radius * 1e3, rim.youngs_modulus, rim.mass(), f.supports.size(),
+                    f.foundation.fixed ? " + fixed outer surface"
+                    : f.foundation.k_radial > 0 || f.foundation.k_tangential > 0 ? " + foundation"
+                                                                                 : "");
       o << line;
       continue;
     }
@@ -238,7 +242,9 @@ std::string model_summary_text(const GearSystem& system) {
         printable(m.bodies[f.body].name).c_str(), f.mesh.elements, 3 * f.mesh.elements,
         system.dofs().ring_first(static_cast<int>(r)), f.mesh.radius * 1e3, sec.area, sec.inertia,
         sec.youngs_modulus, ring_mass(f.mesh), sec.added_mass_per_length, f.supports.size(),
-        f.foundation.k_radial > 0 || f.foundation.k_tangential > 0 ? " + foundation" : "");
+        f.foundation.fixed                                           ? " + fixed outer surface"
+        : f.foundation.k_radial > 0 || f.foundation.k_tangential > 0 ? " + foundation"
+                                                                     : "");
     o << line;
   }
   if (system.has_kinematics() && m.loads.output) {

@@ -105,10 +105,22 @@ void read_supports(YamlMap& m, FlexibleRing& ring, double outer_radius) {
     sp->done();
   }
   if (auto f = m.map("foundation")) {
-    ring.foundation.radius = f->number("radius", outer_radius, Sign::Positive, "m");
-    ring.foundation.k_radial = f->number("radial", 0, Sign::NonNegative, "N/m^2");
-    ring.foundation.k_tangential = f->number("tangential", 0, Sign::NonNegative, "N/m^2");
-    ring.foundation.k_axial = axial(*f, "N/m^2");
+    RingFoundation& fd = ring.foundation;
+    fd.radius = f->number("radius", outer_radius, Sign::Positive, "m");
+    fd.fixed = f->boolean("fixed", false);
+    if (fd.fixed) {  // held: the penalty foundation in every direction
+      for (const char* key : {"radial", "tangential", "axial"})
+        if (f->present(key))
+          f->fail(key, "the outer surface is fixed (fixed: true): give no foundation stiffness");
+      const double E =
+          ring.is_solid() ? ring.solid->youngs_modulus : ring.mesh.section.youngs_modulus;
+      fd.k_radial = fd.k_tangential = kFixedFoundation * E;
+      fd.k_axial = solid_3d ? kFixedFoundation * E : 0.0;
+    } else {
+      fd.k_radial = f->number("radial", 0, Sign::NonNegative, "N/m^2");
+      fd.k_tangential = f->number("tangential", 0, Sign::NonNegative, "N/m^2");
+      fd.k_axial = axial(*f, "N/m^2");
+    }
     f->done();
   }
   if (solid_3d && ring.foundation.k_axial == 0 &&
@@ -166,11 +178,11 @@ void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, int dim
   for (const int c : rim->cells)
     if (rim->mesh.cells[c].type != kind)
       m.fail(key, file.string() + ": group 'rim': element " +
-                         std::to_string(rim->mesh.cells[c].tag) + " is a " +
-                         cell_name(rim->mesh.cells[c].type) +
-                         (dimension == 3 ? "; 3-D rims are 8-node hexahedra"
-                                         : "; plane-stress rims are 4-node quadrangles") +
-                         " (meshes/make_ring_mesh.py)");
+                      std::to_string(rim->mesh.cells[c].tag) + " is a " +
+                      cell_name(rim->mesh.cells[c].type) +
+                      (dimension == 3 ? "; 3-D rims are 8-node hexahedra"
+                                      : "; plane-stress rims are 4-node quadrangles") +
+                      " (meshes/make_ring_mesh.py)");
   const double given_width = rim->thickness;
   try {
     prepare_solid_rim(*rim);
@@ -185,7 +197,7 @@ void read_solid_rim(YamlMap& m, const CaseBuilder& b, double face_width, int dim
   const int spaces = static_cast<int>(rim->flanks[0].size());
   if (teeth > 0 && spaces != teeth)
     m.fail(key, file.string() + ": the mesh has " + std::to_string(spaces) +
-                       " tooth spaces, the ring gear " + std::to_string(teeth) + " teeth");
+                    " tooth spaces, the ring gear " + std::to_string(teeth) + " teeth");
   outer_radius = rim->outer_radius;
   ring.solid = std::move(rim);
 }
@@ -236,6 +248,13 @@ void read_flexible_rings(YamlMap& root, CaseBuilder& b) {
       m.text("mesh", ""), m.text("mesh_3d", "");  // the meshed alternatives, not used
     }
     read_supports(m, ring, outer);
+    if (ring.foundation.fixed && !ring.is_solid() && ring.bubble) {
+      // The bubble is the compliance of an element held at its ends only; a fixed outer
+      // surface holds it all along.
+      if (m.present("bubble"))
+        log::warn(m.path() + ".bubble: not used with a fixed outer surface (foundation.fixed)");
+      ring.bubble = false;
+    }
     if (ring.is_solid()) try {
         support_node_sets(ring);  // every support finds nodes of the mesh's supports group
       } catch (const std::invalid_argument& e) {

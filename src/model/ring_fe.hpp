@@ -52,13 +52,17 @@ struct RingSupport {
 };
 
 /// A continuous elastic foundation on the outer surface (radius `radius`), per unit length of
-/// the neutral circle [N/m^2]; zero = none.
+/// the neutral circle [N/m^2]; zero = none. A fixed outer surface is the foundation
+/// kFixedFoundation E in every direction (E the rim's modulus): a penalty whose compliance is
+/// 1e-6 of an elastic layer of the rim's own modulus one metre thick (doc/theory.md §14).
 struct RingFoundation {
   double radius = 0;
   double k_radial = 0;
   double k_tangential = 0;
   double k_axial = 0;  ///< 3-D solid rims
+  bool fixed = false;  ///< the outer surface held (the stiffnesses are the penalty)
 };
+constexpr double kFixedFoundation = 1e4;
 
 /// A reduced ring (doc/theory.md §14, "Reduced ring"): the lowest modes of the supported rim,
 /// q_ring = modes eta (mass-normalised), and per element the residual flexibility of its six

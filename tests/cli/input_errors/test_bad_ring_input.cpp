@@ -68,6 +68,16 @@ TEST_CASE("bad flexible_rings values name the file, the line and the key", "[cli
                        error_prefix(file, line_of(bad, "- body: rim "), "flexible_rings.0.body"),
                        {"rim"});
   }
+  SECTION("a fixed outer surface with a stiffness") {
+    const std::string bad =
+        replace_once(baseline(), "    poisson_ratio: 0.3\n    supports:",
+                     "    poisson_ratio: 0.3\n    foundation: {fixed: true, radial: 1.0e9}\n"
+                     "    supports:");
+    expect_input_error(check(dir, bad),
+                       error_prefix(file, line_of(bad, "foundation: {fixed"),
+                                    "flexible_rings.0.foundation.radial"),
+                       {"fixed", "no foundation stiffness"});
+  }
   SECTION("a support without stiffness") {
     const std::string bad =
         replace_once(baseline(), "radial: 2.0e9, tangential: 2.0e9", "radial: 0, tangential: 0");
