@@ -32,11 +32,6 @@ Eigen::Matrix3d elasticity(const PlaneStressMaterial& m) {
 
 }  // namespace
 
-double PlaneStressPoint::von_mises() const {
-  const double sx = stress(0), sy = stress(1), t = stress(2);
-  return std::sqrt(sx * sx - sx * sy + sy * sy + 3 * t * t);
-}
-
 PlaneStressPoint plane_stress_centre(const Eigen::Matrix<double, 4, 2>& x,
                                      const PlaneStressMaterial& material,
                                      const Eigen::Matrix<double, 8, 1>& u) {

@@ -35,8 +35,6 @@ QuadMatrices plane_stress_quad(const Eigen::Matrix<double, 4, 2>& x,
 struct PlaneStressPoint {
   Eigen::Vector3d strain;  ///< eps_xx, eps_yy, gamma_xy [-]
   Eigen::Vector3d stress;  ///< sigma_xx, sigma_yy, tau_xy [Pa]
-  double von_mises() const;
-  double energy_density() const { return 0.5 * strain.dot(stress); }  ///< [J/m^3]
 };
 PlaneStressPoint plane_stress_centre(const Eigen::Matrix<double, 4, 2>& x,
                                      const PlaneStressMaterial& material,

@@ -34,7 +34,6 @@ HexMatrices solid_hex(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial&
 struct SolidPoint {
   Eigen::Matrix<double, 6, 1> strain;                                 ///< [-]
   Eigen::Matrix<double, 6, 1> stress;                                 ///< [Pa]
-  double energy_density() const { return 0.5 * strain.dot(stress); }  ///< [J/m^3]
 };
 SolidPoint solid_hex_centre(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial& material,
                             const Eigen::Matrix<double, 24, 1>& u);
