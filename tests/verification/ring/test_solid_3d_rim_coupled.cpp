@@ -15,6 +15,7 @@
 #include "assembly/solid_rim_elements.hpp"
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
+#include "support/ring_equilibria.hpp"
 #include "support/ring_mesh_script.hpp"
 #include "support/transient_checks.hpp"
 
@@ -97,19 +98,6 @@ std::vector<std::string> rigid_equivalent(const GearSystem& fe) {
           set("bearings.ring-support.torsion", K(5, 5))};
 }
 
-ModalResult modes_of(const GearSystem& system, int count) {
-  ModalSettings s;
-  s.method = system.dofs().size() > 100 ? "shift-invert" : "dense";
-  s.count = system.dofs().size() > 100 ? count : 0;
-  return compute_modes(system, Configuration::initial(system.model()), s);
-}
-
-StaticState equilibrium(const GearSystem& system, double carrier_deg = 0) {
-  Configuration config = Configuration::initial(system.model());
-  config.carrier_angle[0] = carrier_deg * kPi / 180;
-  return solve_static(system, config, system.body_rotations(0.0), StaticSettings{});
-}
-
 }  // namespace
 
 TEST_CASE("a very stiff 3-D rim reproduces the rigid ring in the full DOF set (Lin & Parker)",
@@ -123,7 +111,7 @@ TEST_CASE("a very stiff 3-D rim reproduces the rigid ring in the full DOF set (L
   REQUIRE(fe.dofs().lumped_size() == 30);  // the ring body's six are the rim's
   const GearSystem rigid(test::case_from_yaml(yaml, rigid_equivalent(fe)).model);
   REQUIRE(rigid.dofs().size() == 36);
-  const ModalResult mr = modes_of(rigid, 0), mf = modes_of(fe, 40);
+  const ModalResult mr = test::modes_of(rigid, 0), mf = test::modes_of(fe, 40);
   // Measured: the 35 non-zero frequencies within 1.6e-4 (the worst the ring's tilt pair at
   // 6.7 kHz), the rim's first own mode at 104 kHz; mesh forces within 1e-5.
   for (int m = 1; m < 36; ++m) {
@@ -134,7 +122,7 @@ TEST_CASE("a very stiff 3-D rim reproduces the rigid ring in the full DOF set (L
   CHECK(mf.frequencies_hz(36) > 2 * mr.frequencies_hz(35));  // the rim's first own mode
   // Static load sharing with the pin error, at a carrier angle between teeth.
   for (const double angle : {0.0, 4.1}) {
-    const StaticState sr = equilibrium(rigid, angle), sf = equilibrium(fe, angle);
+    const StaticState sr = test::equilibrium(rigid, angle), sf = test::equilibrium(fe, angle);
     for (std::size_t m = 0; m < sr.mesh_force.size(); ++m) {
       INFO("carrier " << angle << " deg, mesh " << m << ": rigid " << sr.mesh_force[m]
                       << " N, 3-D rim " << sf.mesh_force[m] << " N");
@@ -180,20 +168,14 @@ TEST_CASE("three planets around a floating sun share equally on a 3-D rim",
   const std::string yaml =
       test::lin_parker_loaded(true, "planar", ", position_errors: [{tangential: 1.5e-5}, {}, {}]") +
       solid_ring(2.06e11, 5);
-  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
-  for (const double angle : {0.0, 7.3}) {
-    const StaticState s = equilibrium(system, angle);
-    for (bool c : s.in_contact) REQUIRE(c);
-    const StageSharing sh = stage_sharing(system.model(), 0, s);
-    INFO("carrier " << angle << " deg");
-    CHECK(sh.sun_planet == Approx(1.0).epsilon(1e-8));
-    CHECK(sh.ring_planet == Approx(1.0).epsilon(1e-8));
-  }
+  test::check_equal_sharing(GearSystem(test::case_from_yaml(yaml, {"model.ring=fe"}).model));
 }
 
-TEST_CASE("the Newton-matrix strategies agree on a 3-D rim", "[ring][solid3d]") {
-  // A coarse 12-tooth rim on a foundation (radial, tangential and axial), the contacts moving
-  // across flank pairs (43 deg of carrier: 60 steps at 6000 rpm), the full DOF set.
+namespace {
+
+// The Lin & Parker train in the full DOF set on a coarse 12-tooth 3-D rim (2 052 nodes) on a
+// foundation (radial, tangential, axial), the carrier at rpm; the mesh made once.
+std::string coarse_rim_case(int rpm) {
   static test::RingMeshScript script;
   static const std::string file = script.file(
       "--teeth 12 --module 0.0252043 --pressure-angle 24.6 --rim 0.015 --dim 3 --size 0.05 "
@@ -201,8 +183,15 @@ TEST_CASE("the Newton-matrix strategies agree on a 3-D rim", "[ring][solid3d]") 
   std::string yaml = test::lin_parker_loaded(false, "full") +
                      "flexible_rings:\n  - body: ring\n    rim: solid\n    mesh: " + file +
                      "\n    foundation: {radial: 1.0e9, tangential: 1.0e9, axial: 1.0e9}\n";
-  yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 6000");
-  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: " + std::to_string(rpm));
+  return yaml;
+}
+
+}  // namespace
+
+TEST_CASE("the Newton-matrix strategies agree on a 3-D rim", "[ring][solid3d]") {
+  // The contacts moving across flank pairs (43 deg of carrier: 60 steps at 6000 rpm).
+  const GearSystem system(test::case_from_yaml(coarse_rim_case(6000), {"model.ring=fe"}).model);
   test::check_strategies_agree(system, {"refactor", "low-rank"}, 60, 2e-5, 1e-10);
 }
 
@@ -215,15 +204,7 @@ TEST_CASE(
   // kept, 600 steps per carrier revolution (50 per flank pair), five revolutions. Measured:
   // E(k T) - E(0) = 1.1e-6 .. 6.7e-6 J, at most 1.03e-4 of the strain energy, rising and
   // falling again (slope 8.3e-6 of it per revolution), as on the plane-stress rim.
-  static test::RingMeshScript script;
-  static const std::string file = script.file(
-      "--teeth 12 --module 0.0252043 --pressure-angle 24.6 --rim 0.015 --dim 3 --size 0.05 "
-      "--face-width 0.02 --layers 1");
-  std::string yaml = test::lin_parker_loaded(false, "full") +
-                     "flexible_rings:\n  - body: ring\n    rim: solid\n    mesh: " + file +
-                     "\n    foundation: {radial: 1.0e9, tangential: 1.0e9, axial: 1.0e9}\n";
-  yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 600");
-  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
+  const GearSystem system(test::case_from_yaml(coarse_rim_case(600), {"model.ring=fe"}).model);
   const test::EnergyDrift e = test::energy_drift(system, 60.0 / 600, 600, 5);
   test::check_energy(e, 2e-5, 2e-4);
 }

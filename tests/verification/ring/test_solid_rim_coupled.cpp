@@ -16,6 +16,7 @@
 #include "integrators/generalized_alpha.hpp"
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
+#include "support/ring_equilibria.hpp"
 #include "support/ring_mesh_script.hpp"
 #include "support/transient_checks.hpp"
 
@@ -73,19 +74,6 @@ std::vector<std::string> rigid_equivalent(const GearSystem& fe) {
   return {m.str(), j.str(), t.str()};
 }
 
-ModalResult modes_of(const GearSystem& system) {
-  ModalSettings s;  // every mode of the rigid model, the lowest 24 of the rim's
-  s.method = system.dofs().size() > 100 ? "shift-invert" : "dense";
-  s.count = system.dofs().size() > 100 ? 24 : 0;
-  return compute_modes(system, Configuration::initial(system.model()), s);
-}
-
-StaticState equilibrium(const GearSystem& system, double carrier_deg = 0) {
-  Configuration config = Configuration::initial(system.model());
-  config.carrier_angle[0] = carrier_deg * kPi / 180;
-  return solve_static(system, config, system.body_rotations(0.0), StaticSettings{});
-}
-
 }  // namespace
 
 TEST_CASE("a very stiff plane-stress rim reproduces the rigid ring (Lin & Parker)",
@@ -97,7 +85,7 @@ TEST_CASE("a very stiff plane-stress rim reproduces the rigid ring (Lin & Parker
       solid_ring(2e16);
   const GearSystem fe(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
   const GearSystem rigid(test::case_from_yaml(yaml, rigid_equivalent(fe)).model);
-  const ModalResult mr = modes_of(rigid), mf = modes_of(fe);
+  const ModalResult mr = test::modes_of(rigid, 24), mf = test::modes_of(fe, 24);
   REQUIRE(mr.frequencies_hz.size() >= 18);
   for (int m = 1; m < 18; ++m) {
     INFO("mode " << m + 1 << ": rigid " << mr.frequencies_hz(m) << " Hz, plane-stress rim "
@@ -112,7 +100,7 @@ TEST_CASE("a very stiff plane-stress rim reproduces the rigid ring (Lin & Parker
   }
   // Static load sharing with the pin error, at a carrier angle between teeth.
   for (const double angle : {0.0, 4.1}) {
-    const StaticState sr = equilibrium(rigid, angle), sf = equilibrium(fe, angle);
+    const StaticState sr = test::equilibrium(rigid, angle), sf = test::equilibrium(fe, angle);
     for (std::size_t m = 0; m < sr.mesh_force.size(); ++m) {
       INFO("carrier " << angle << " deg, mesh " << m << ": rigid " << sr.mesh_force[m]
                       << " N, plane-stress rim " << sf.mesh_force[m] << " N");
@@ -158,15 +146,7 @@ TEST_CASE("three planets around a floating sun share equally on a plane-stress r
   const std::string yaml =
       test::lin_parker_loaded(true, "planar", ", position_errors: [{tangential: 1.5e-5}, {}, {}]") +
       solid_ring(2.06e11, 5);
-  const GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
-  for (const double angle : {0.0, 7.3}) {
-    const StaticState s = equilibrium(system, angle);
-    for (bool c : s.in_contact) REQUIRE(c);
-    const StageSharing sh = stage_sharing(system.model(), 0, s);
-    INFO("carrier " << angle << " deg");
-    CHECK(sh.sun_planet == Approx(1.0).epsilon(1e-8));
-    CHECK(sh.ring_planet == Approx(1.0).epsilon(1e-8));
-  }
+  test::check_equal_sharing(GearSystem(test::case_from_yaml(yaml, {"model.ring=fe"}).model));
 }
 
 namespace {
