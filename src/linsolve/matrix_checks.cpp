@@ -8,11 +8,8 @@ namespace hygear::linsolve {
 
 bool is_symmetric(const SpMat& A, double rel_tol) {
   if (A.rows() != A.cols()) return false;
-  if (A.nonZeros() == 0) return true;
-  const double scale = A.coeffs().cwiseAbs().maxCoeff();
-  if (scale == 0.0) return true;
   // Entry by entry against its mirror (binary search in the mirror's column; missing = 0),
-  // without forming A^T: this runs before every CHOLMOD factorisation.
+  // without forming A^T: this runs before every CHOLMOD factorisation. Compressed or not.
   const bool compressed = A.isCompressed();
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
@@ -20,6 +17,10 @@ bool is_symmetric(const SpMat& A, double rel_tol) {
   auto column_end = [&](int j) {
     return compressed ? outer[j + 1] : outer[j] + A.innerNonZeroPtr()[j];
   };
+  double scale = 0;
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (int k = outer[j]; k < column_end(j); ++k) scale = std::max(scale, std::abs(value[k]));
+  if (scale == 0.0) return true;
   for (int j = 0; j < A.outerSize(); ++j)
     for (int k = outer[j]; k < column_end(j); ++k) {
       const int i = inner[k];
