@@ -120,6 +120,25 @@ TEST_CASE("a very stiff 3-D rim reproduces the rigid ring in the full DOF set (L
     CHECK(mf.frequencies_hz(m) == Approx(mr.frequencies_hz(m)).epsilon(5e-4));
   }
   CHECK(mf.frequencies_hz(36) > 2 * mr.frequencies_hz(35));  // the rim's first own mode
+  // Mode types and multiplicities. A mode in which only the ring moves (its axial mode on the
+  // supports, 754 Hz) has rigid-body motion of the ring body alone in the rigid model, which
+  // classifies it with the central members' rotational family; on the 3-D rim the gears stand
+  // still, so it is a purely-ring mode there.
+  const Vec mass = Vec(rigid.assembler().mass().diagonal());
+  const int ring = rigid.model().find_body("ring");
+  for (std::size_t g = 0; g + 1 < mr.groups.size(); ++g) {
+    double ring_energy = 0, total = 0;
+    for (const int m : mr.groups[g].modes)
+      for (int i = 0; i < rigid.dofs().size(); ++i) {
+        const double e = mass(i) * mr.modes(i, m) * mr.modes(i, m);
+        total += e, ring_energy += rigid.dofs().body_of(i) == ring ? e : 0.0;
+      }
+    const bool ring_only = ring_energy > (1 - 1e-9) * total;
+    INFO("group " << g + 1 << " at " << mr.groups[g].frequency_hz << " Hz: rigid "
+                  << mr.groups[g].type << ", 3-D rim " << mf.groups[g].type);
+    CHECK(mf.groups[g].type == (ring_only ? std::string("ring") : mr.groups[g].type));
+    CHECK(mf.groups[g].modes.size() == mr.groups[g].modes.size());
+  }
   // Static load sharing with the pin error, at a carrier angle between teeth.
   for (const double angle : {0.0, 4.1}) {
     const StaticState sr = test::equilibrium(rigid, angle), sf = test::equilibrium(fe, angle);
