@@ -32,8 +32,8 @@ HexMatrices solid_hex(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial&
 /// the trilinear part alone, the incompatible modes' derivatives vanishing there. Voigt order
 /// xx, yy, zz, xy, yz, zx, engineering shear strains.
 struct SolidPoint {
-  Eigen::Matrix<double, 6, 1> strain;                                 ///< [-]
-  Eigen::Matrix<double, 6, 1> stress;                                 ///< [Pa]
+  Eigen::Matrix<double, 6, 1> strain;  ///< [-]
+  Eigen::Matrix<double, 6, 1> stress;  ///< [Pa]
 };
 SolidPoint solid_hex_centre(const Eigen::Matrix<double, 8, 3>& x, const SolidMaterial& material,
                             const Eigen::Matrix<double, 24, 1>& u);
