@@ -56,16 +56,13 @@ void GearSystem::resolve_loaded_flanks() {
   bool any_auto = false;
   for (const GearMesh& m : model_.meshes) any_auto |= m.flank == 0;
   if (!any_auto || !model_.loads.input || !model_.loads.output || !has_kinematics()) return;
-  // Error-free linear equilibrium: a mesh in tension is loaded on its other flank.
-  Model errorless = model_;
-  for (GearMesh& m : errorless.meshes) m.error = 0;
-  for (Body& b : errorless.bodies)
-    b.position_error.setZero(), b.runout.amplitude = 0, b.ring_form = RingFormError{};
-  GearSystem probe(errorless, false);
+  // Error-free linear equilibrium: a mesh in tension is loaded on its other flank. (This
+  // system, its errors left out: no second system to build.)
   StaticSettings linear;
   linear.contact_loss = false;
   linear.solver = "umfpack";
-  const StaticState s = solve_static(probe, Configuration::initial(model_), {}, linear);
+  const StaticState s =
+      StaticSolver(*this, linear, false).solve(Configuration::initial(model_), {});
   for (std::size_t m = 0; m < model_.meshes.size(); ++m)
     if (model_.meshes[m].flank == 0) model_.meshes[m].flank = s.mesh_force[m] < 0 ? -1 : 1;
 }

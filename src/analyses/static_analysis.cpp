@@ -42,8 +42,12 @@ struct StaticSolver::Solver {
   bool analysed = false;
 };
 
-StaticSolver::StaticSolver(const GearSystem& system, const StaticSettings& settings)
-    : system_(system), settings_(settings), solver_(std::make_unique<Solver>()) {
+StaticSolver::StaticSolver(const GearSystem& system, const StaticSettings& settings,
+                           bool with_errors)
+    : system_(system),
+      settings_(settings),
+      with_errors_(with_errors),
+      solver_(std::make_unique<Solver>()) {
   const Model& model = system.model();
   const Assembler& as = system.assembler();
   held_ = held_dof(system);
@@ -74,8 +78,8 @@ StaticState StaticSolver::solve(const Configuration& config,
   for (const int e : varying_) varying.push_back(as.element(e, config));
 
   StaticState s;
-  s.mesh_error.resize(nm);
-  for (std::size_t m = 0; m < nm; ++m)
+  s.mesh_error.assign(nm, 0.0);
+  for (std::size_t m = 0; m < nm && with_errors_; ++m)
     s.mesh_error[m] = model.meshes[m].error + mesh_position_error(model, static_cast<int>(m),
                                                                   mcs[m], config, body_rotation);
   s.in_contact.assign(nm, true);

@@ -30,7 +30,8 @@ struct StaticState {
 /// terms at its configuration through their pattern slots, holds the output and factorises.
 class StaticSolver {
  public:
-  StaticSolver(const GearSystem& system, const StaticSettings& settings);
+  /// with_errors false: every transmission, position and form error left out (e = 0).
+  StaticSolver(const GearSystem& system, const StaticSettings& settings, bool with_errors = true);
   ~StaticSolver();
   StaticSolver(const StaticSolver&) = delete;
   StaticSolver& operator=(const StaticSolver&) = delete;
@@ -42,6 +43,7 @@ class StaticSolver {
   const GearSystem& system_;
   StaticSettings settings_;
   int held_ = -1, input_ = -1;
+  bool with_errors_ = true;
   SpMat constant_;            ///< the unchanging elements on the pattern (values)
   std::vector<int> varying_;  ///< indices of the other non-mesh elements
   struct Solver;
