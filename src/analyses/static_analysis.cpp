@@ -92,12 +92,16 @@ StaticState StaticSolver::solve(const Configuration& config,
   for (s.iterations = 1; s.iterations <= kMaxActiveSetPasses; ++s.iterations) {
     std::vector<double> factor(nm);
     for (std::size_t m = 0; m < nm; ++m) factor[m] = s.in_contact[m] ? 1.0 : kSeparatedMeshFactor;
-    SpMat K = constant_;
-    for (std::size_t m = 0; m < nm; ++m)
-      scatter(as.mesh_element(static_cast<int>(m), mcs[m], factor[m]),
-              as.mesh_slots(static_cast<int>(m), mcs[m]), K.valuePtr());
-    for (std::size_t v = 0; v < varying.size(); ++v)
-      scatter(varying[v], as.slots(varying_[v]), K.valuePtr());
+    auto stiffness = [&] {  // constant part plus this pass's meshes and varying elements
+      SpMat K = constant_;
+      for (std::size_t m = 0; m < nm; ++m)
+        scatter(as.mesh_element(static_cast<int>(m), mcs[m], factor[m]),
+                as.mesh_slots(static_cast<int>(m), mcs[m]), K.valuePtr());
+      for (std::size_t v = 0; v < varying.size(); ++v)
+        scatter(varying[v], as.slots(varying_[v]), K.valuePtr());
+      return K;
+    };
+    SpMat K = stiffness();
     Vec f = Vec::Zero(n);
     if (input_ >= 0) f(input_) += model.loads.input->torque;
     // Transmission errors load the meshes: K q = f + sum_m k_m e_m g_m.
@@ -109,7 +113,6 @@ StaticState StaticSolver::solve(const Configuration& config,
     // The reaction on the held DOF needs its column of K (symmetric: its row) before holding.
     const Vec held_column = K.col(held_);
     const double f_held = f(held_);
-    const SpMat K_full = K;
     hold_dof(K, f, held_);
     try {
       if (!solver_->analysed) solver_->sparse->analyze_pattern(K), solver_->analysed = true;
@@ -117,7 +120,7 @@ StaticState StaticSolver::solve(const Configuration& config,
     } catch (const NumericalError& e) {
       throw NumericalError(std::string("static equilibrium: stiffness matrix is singular with ") +
                            system_.dofs().label(held_) + " held (" + e.what() + "); " +
-                           describe_null_space(K_full, system_.dofs()));
+                           describe_null_space(stiffness(), system_.dofs()));  // unheld
     }
     s.q = solver_->sparse->solve(f);
     if (!s.q.allFinite()) throw NumericalError("static equilibrium: solution is not finite");
