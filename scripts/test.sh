@@ -33,6 +33,10 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   # Fourier sums, and the 100 000-body reader scaling guard (a timing guard, meaningless here).
   slow='does not drift|a solid annulus lies just above|a whole overlap ratio gives'
   slow+='|100 000 bodies and shafts are read'
+  # The 3-D rim's system-level checks (15-25 s each here) repeat, on an 84 000-DOF-class path
+  # the lighter 3-D contact, VTK and error tests already run under the sanitizers.
+  slow+='|a very stiff 3-D rim reproduces|strategies agree on a 3-D rim'
+  slow+='|with a fixed outer surface|share equally on a 3-D rim'
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --output-on-failure -j "$(nproc)" -LE "study|heavy" -E "$slow")
 
