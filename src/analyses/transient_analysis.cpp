@@ -269,7 +269,8 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
       for (std::size_t b = 0; b < bodies.size(); ++b) {
         const Mat3 frame = body_frame(model, static_cast<int>(b), config);
         Vec3 d = Vec3::Zero(), r = Vec3::Zero(), v = Vec3::Zero();
-        for (Axis a : dofs.axes()) {
+        for (int axis = 0; axis < 6; ++axis) {
+          const Axis a = static_cast<Axis>(axis);
           const int i = dofs.index(static_cast<int>(b), a);
           if (i < 0) continue;
           const int k = static_cast<int>(a);

@@ -9,7 +9,8 @@ PointMotion point_motion(const Model& model, const DofMap& dofs, int body, const
   PointMotion pm;
   const Mat3 frame = body_frame(model, body, config);
   std::vector<Eigen::Matrix<double, 6, 1>> cols;
-  for (Axis a : dofs.axes()) {
+  for (int axis = 0; axis < 6; ++axis) {  // (a shaft node carries axes beyond the DOF set's)
+    const Axis a = static_cast<Axis>(axis);
     const int g = dofs.index(body, a);
     if (g < 0) continue;
     const int k = static_cast<int>(a);

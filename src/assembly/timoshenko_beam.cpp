@@ -22,7 +22,7 @@ Mat12 timoshenko_beam_stiffness(const BeamSection& s) {
   const SectionProps p = section_props(s);
   const double L = s.length, E = s.youngs_modulus, G = s.shear_modulus;
   const double nu = E / (2 * G) - 1;
-  const double kappa = cowper_circle(nu);
+  const double kappa = cowper_hollow_circle(nu, s.inner_diameter / s.outer_diameter);
   const double phi = 12 * E * p.inertia / (kappa * G * p.area * L * L);
   const double b = E * p.inertia / ((1 + phi) * L * L * L);
 

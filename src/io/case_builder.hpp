@@ -29,10 +29,36 @@ struct BodySpec {
   std::optional<GearBlank> blank;
 };
 
+/// A station of an FE shaft: a body (gear, carrier) or a named point with added mass.
+struct ShaftStation {
+  double at = 0;  ///< axial position z [m]
+  int body = -1;  ///< the body there, or -1 for a named shaft node
+  std::string name;
+  double mass = 0, polar_inertia = 0, transverse_inertia = 0;  ///< added [kg], [kg m^2]
+  std::optional<YamlMap> where;
+};
+struct ShaftSectionSpec {
+  double to = 0;  ///< the section runs up to this axial position [m]
+  double outer_diameter = 0, inner_diameter = 0;
+};
+/// An FE shaft as read, expanded into nodes and elements by build_shaft_lines.
+struct ShaftLineSpec {
+  std::string name;
+  std::vector<ShaftStation> stations;
+  std::vector<ShaftSectionSpec> sections;  ///< in axial order, the last ending at the last station
+  double youngs_modulus = 0, shear_modulus = 0, density = 0;
+  int elements = 0;               ///< per segment between key positions (0: from the length)
+  double max_element_length = 0;  ///< [m] (0: the segment's outer diameter)
+  AxisValues damping{};
+  std::vector<std::pair<double, int>> bearings;  ///< (axial position, bearing index)
+  std::optional<YamlMap> where;
+};
+
 struct CaseBuilder {
   Model model;
-  double density = 7850;        ///< for derived blanks [kg/m^3]
-  std::vector<BodySpec> specs;  ///< parallel to model.bodies
+  double density = 7850;             ///< for derived blanks [kg/m^3]
+  std::vector<BodySpec> specs;       ///< parallel to model.bodies
+  std::vector<ShaftLineSpec> lines;  ///< FE shafts until build_shaft_lines
 
   /// Appends a body (and its spec) and indexes its name; returns its index.
   int add_body(Body body, BodySpec spec);
@@ -59,6 +85,12 @@ void read_meshes(YamlMap& root, CaseBuilder& b);
 void read_bearings(YamlMap& root, CaseBuilder& b);
 void read_shafts(YamlMap& root, CaseBuilder& b);
 void read_loads(YamlMap& root, CaseBuilder& b);
+/// An FE shaft (a shafts entry with stations) into b.lines (shaft_line_reader.cpp).
+void read_shaft_line(YamlMap& shaft, CaseBuilder& b, const std::string& name);
+/// A bearing's shaft and at keys: it sits on that FE shaft's node at that position.
+void read_bearing_position(YamlMap& bearing, CaseBuilder& b, int bearing_index);
+/// The FE shafts' node bodies and beam elements (after shafts and bearings are read).
+void build_shaft_lines(CaseBuilder& b);
 /// flexible_rings (FE rims of ring bodies); fills model.flexible_rings when model.ring is fe.
 void read_flexible_rings(YamlMap& root, CaseBuilder& b);
 /// Mass properties of gears from their blanks where the case gave none; checks every body.

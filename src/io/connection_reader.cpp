@@ -121,9 +121,13 @@ void read_bearings(YamlMap& root, CaseBuilder& b) {
     Bearing br;
     br.name = m.required_text("name");
     b.claim_name(m, "bearing", br.name, names);
-    br.body = b.body(m, "body", m.required_text("body"));
+    if (m.has("shaft"))  // on an FE shaft at its axial position (body set by build_shaft_lines)
+      read_bearing_position(m, b, static_cast<int>(b.model.bearings.size()));
+    else
+      br.body = b.body(m, "body", m.required_text("body"));
     const std::string to = m.text("to", "ground");
     if (to != "ground") {
+      if (br.body < 0) m.fail("to", "a bearing on an FE shaft's position connects to the ground");
       br.other = b.body(m, "to", to);
       if (br.other == br.body) m.fail("to", "a bearing cannot connect a body to itself");
       const Body& body = b.model.bodies[br.body];
@@ -152,6 +156,11 @@ void read_shafts(YamlMap& root, CaseBuilder& b) {
     Shaft s;
     s.name = m.required_text("name");
     b.claim_name(m, "shaft", s.name, names);
+    if (m.has("stations")) {
+      read_shaft_line(m, b, s.name);
+      m.done();
+      continue;
+    }
     const std::vector<std::string> ends = m.texts("bodies");
     if (ends.size() != 2) m.fail("bodies", "expected two body names [a, b]");
     s.body_a = b.body(m, "bodies", ends[0]);

@@ -16,6 +16,8 @@ const char* body_role_name(BodyRole role) {
       return "gear";
     case BodyRole::Other:
       return "other";
+    case BodyRole::ShaftNode:
+      return "shaft-node";
   }
   return "?";
 }

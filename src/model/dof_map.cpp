@@ -1,5 +1,6 @@
 #include "model/dof_map.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace hygear {
@@ -10,6 +11,14 @@ bool in_plane(Axis a) {
 }
 }  // namespace
 
+bool DofMap::carries(const Body& body, Axis a) const {
+  const bool in_set = std::find(axes_.begin(), axes_.end(), a) != axes_.end();
+  if (in_set || body.role != BodyRole::ShaftNode) return in_set;
+  // An FE shaft's own nodes bend: slopes rx, ry wherever their plane's translation is a DOF.
+  const auto has = [&](Axis t) { return std::find(axes_.begin(), axes_.end(), t) != axes_.end(); };
+  return (a == Axis::RX && has(Axis::Y)) || (a == Axis::RY && has(Axis::X));
+}
+
 DofMap::DofMap(const Model& model) : axes_(active_axes(model.dof_set)) {
   index_.assign(model.bodies.size() * 6, -1);
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {
@@ -17,7 +26,9 @@ DofMap::DofMap(const Model& model) : axes_(active_axes(model.dof_set)) {
     if (model.bodies[b].fixed) continue;
     const int r = model.flexible_ring_of(static_cast<int>(b));
     const bool flexible = r >= 0, solid_3d = flexible && model.flexible_rings[r].is_3d();
-    for (Axis a : axes_) {
+    for (int k = 0; k < 6; ++k) {
+      const Axis a = static_cast<Axis>(k);
+      if (!carries(model.bodies[b], a)) continue;
       if (solid_3d || (flexible && in_plane(a))) continue;
       index_[b * 6 + static_cast<int>(a)] = size();
       body_of_.push_back(static_cast<int>(b));

@@ -2,7 +2,8 @@
 // Global numbering of the model's degrees of freedom: body by body, axes in DofSet order, then
 // the nodes of every FE ring (3 per node: w radial, u tangential, psi rotation; ring_fe.hpp).
 // Fixed (grounded) bodies carry none; a body with an FE ring keeps only its out-of-plane axes
-// (z, rx, ry), its in-plane motion being the ring's; with a 3-D solid rim it keeps none.
+// (z, rx, ry), its in-plane motion being the ring's; with a 3-D solid rim it keeps none. The
+// nodes of FE shafts are bodies (model/shaft.hpp), each with its axes in axis order.
 #include <string>
 #include <vector>
 
@@ -21,7 +22,11 @@ class DofMap {
   /// frame, as a planet's x, y are its carrier frame).
   int body_of(int dof) const { return body_of_[dof]; }
   Axis axis_of(int dof) const { return axis_of_[dof]; }
+  /// The DOF set's axes (a shaft node may carry rx, ry beyond them: see carries()).
   const std::vector<Axis>& axes() const { return axes_; }
+  /// Whether a (non-fixed, rigid) body of this role carries axis a: the DOF set's axes, and
+  /// for an FE shaft's node (BodyRole::ShaftNode) also the slopes rx, ry of its bending planes.
+  bool carries(const Body& body, Axis a) const;
   /// "sun.x", "planet2.rz", "ring.n012.w", ...
   std::string label(int dof) const;
   /// The coordinate's name within its body: "x", "rz", "n012.w", ...

@@ -36,7 +36,8 @@ struct Model {
   std::vector<Body> bodies;
   std::vector<GearMesh> meshes;
   std::vector<Bearing> bearings;
-  std::vector<Shaft> shafts;
+  std::vector<Shaft> shafts;           ///< springs, one-element beams, and FE shaft lines' elements
+  std::vector<ShaftLine> shaft_lines;  ///< FE shafts (their elements are in shafts)
   std::vector<PlanetaryStage> stages;
   /// FE rings in use (empty with model.ring: rigid, whatever the case describes).
   std::vector<FlexibleRing> flexible_rings;

@@ -121,6 +121,11 @@ std::vector<std::vector<int>> support_node_sets(const FlexibleRing& ring);
 inline double cowper_circle(double nu) {
   return 6 * (1 + nu) / (7 + 6 * nu);
 }
+/// Hollow circular tube, m = inner / outer radius (Cowper 1966, Table 1); m = 0 is the circle.
+inline double cowper_hollow_circle(double nu, double m) {
+  const double a = (1 + m * m) * (1 + m * m);
+  return 6 * (1 + nu) * a / ((7 + 6 * nu) * a + (20 + 12 * nu) * m * m);
+}
 inline double cowper_rectangle(double nu) {
   return 10 * (1 + nu) / (12 + 11 * nu);
 }

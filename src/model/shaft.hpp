@@ -4,6 +4,7 @@
 // section; the beam form is the element the flexible-shaft FE model will reuse.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "model/bearing.hpp"
 
@@ -18,6 +19,18 @@ struct BeamSection {
   double density = 7850;            ///< [kg/m^3] (shaft mass is lumped half to each end)
 };
 
+/// A flexible (FE) shaft: a line of Timoshenko beam elements along the shafts' common axis
+/// (doc/theory.md, "FE shafts"). Its nodes are bodies: a gear (or carrier) at its station is the
+/// line's node there; every other node (bearing seat, coupling hub, brake disc, intermediate
+/// node) is a BodyRole::ShaftNode body carrying its added mass and inertias. Each element is a
+/// two-node beam Shaft of model.shafts.
+struct ShaftLine {
+  std::string name;
+  std::vector<int> nodes;         ///< bodies along the line, in axial order
+  std::vector<double> positions;  ///< axial position z of each node [m]
+  std::vector<int> elements;      ///< indices into model.shafts: element i joins nodes i, i+1
+};
+
 struct Shaft {
   std::string name;
   int body_a = -1;
@@ -26,6 +39,7 @@ struct Shaft {
   AxisValues stiffness{};
   AxisValues damping{};
   std::optional<BeamSection> beam;
+  int line = -1;  ///< an element of model.shaft_lines[line], or -1
 };
 
 }  // namespace hygear
