@@ -29,6 +29,23 @@ std::string other_name(const Model& m, int other) {
   return other < 0 ? "ground" : m.bodies[other].name;
 }
 
+// Mass of an FE shaft line's beams [kg] (added masses are the node bodies').
+double line_mass(const Model& m, const ShaftLine& line) {
+  double mass = 0;
+  for (int e : line.elements) {
+    const BeamSection& s = *m.shafts[e].beam;
+    const double ro = s.outer_diameter / 2, ri = s.inner_diameter / 2;
+    mass += s.density * kPi * (ro * ro - ri * ri) * s.length;
+  }
+  return mass;
+}
+
+// An FE shaft's intermediate node: no added mass, named by the line (<shaft>.n001, ...).
+bool plain_shaft_node(const Body& b) {
+  return b.role == BodyRole::ShaftNode && b.mass == 0 && b.polar_inertia == 0 &&
+         b.transverse_inertia == 0;
+}
+
 }  // namespace
 
 nlohmann::json model_summary_json(const GearSystem& system) {
@@ -74,7 +91,18 @@ nlohmann::json model_summary_json(const GearSystem& system) {
   for (const Shaft& s : m.shafts)
     shafts.push_back({{"name", s.name},
                       {"bodies", {m.bodies[s.body_a].name, m.bodies[s.body_b].name}},
-                      {"form", s.beam ? "timoshenko-beam" : "springs"}});
+                      {"form", s.beam ? "timoshenko-beam" : "springs"},
+                      {"fe_shaft", s.line >= 0 ? m.shaft_lines[s.line].name : ""}});
+  nlohmann::json lines = nlohmann::json::array();
+  for (const ShaftLine& l : m.shaft_lines) {
+    std::vector<std::string> nodes;
+    for (int b : l.nodes) nodes.push_back(m.bodies[b].name);
+    lines.push_back({{"name", l.name},
+                     {"nodes", nodes},
+                     {"positions_m", l.positions},
+                     {"elements", l.elements.size()},
+                     {"mass_kg", line_mass(m, l)}});
+  }
   for (const PlanetaryStage& s : m.stages) {
     std::vector<std::string> planets;
     std::vector<double> angles;
@@ -148,6 +176,7 @@ nlohmann::json model_summary_json(const GearSystem& system) {
                       {"meshes", meshes},
                       {"bearings", bearings},
                       {"shafts", shafts},
+                      {"fe_shafts", lines},
                       {"planetary_stages", stages}};
   if (m.loads.input) {
     nlohmann::json in = {{"body", m.bodies[m.loads.input->body].name},
@@ -174,6 +203,7 @@ std::string model_summary_text(const GearSystem& system) {
                 "mass [kg]", "J [kg m^2]", "r_b [mm]");
   o << line;
   for (const Body& b : m.bodies) {
+    if (plain_shaft_node(b)) continue;  // (listed with its FE shaft below)
     auto mark = [&](const char* q) {
       for (const std::string& d : b.derived)
         if (d == q) return "*";
@@ -210,10 +240,23 @@ std::string model_summary_text(const GearSystem& system) {
     o << "  " << printable(b.name) << ": " << printable(m.bodies[b.body].name) << " to "
       << printable(other_name(m, b.other)) << "  " << axis_values_text(b.stiffness) << "\n";
   if (!m.shafts.empty()) o << "\nshafts\n";
+  for (const ShaftLine& l : m.shaft_lines) {
+    std::snprintf(line, sizeof line,
+                  "  %s: FE shaft, %zu Timoshenko elements, %zu nodes, z = %.4g .. %.4g m, beams "
+                  "%.4g kg; stations",
+                  printable(l.name).c_str(), l.elements.size(), l.nodes.size(), l.positions.front(),
+                  l.positions.back(), line_mass(m, l));
+    o << line;
+    for (std::size_t i = 0; i < l.nodes.size(); ++i)
+      if (!plain_shaft_node(m.bodies[l.nodes[i]]))
+        o << " " << printable(m.bodies[l.nodes[i]].name) << " (" << l.positions[i] << ")";
+    o << "\n";
+  }
   for (const Shaft& s : m.shafts)
-    o << "  " << printable(s.name) << ": " << printable(m.bodies[s.body_a].name) << " - "
-      << printable(m.bodies[s.body_b].name)
-      << (s.beam ? "  (Timoshenko beam)" : "  " + axis_values_text(s.stiffness)) << "\n";
+    if (s.line < 0)
+      o << "  " << printable(s.name) << ": " << printable(m.bodies[s.body_a].name) << " - "
+        << printable(m.bodies[s.body_b].name)
+        << (s.beam ? "  (Timoshenko beam)" : "  " + axis_values_text(s.stiffness)) << "\n";
   for (std::size_t r = 0; r < m.flexible_rings.size(); ++r) {
     const FlexibleRing& f = m.flexible_rings[r];
     const RingSection& sec = f.mesh.section;
