@@ -76,6 +76,20 @@ GearOperator::GearOperator(const GearSystem& system, GearOperatorOptions options
                                  ? (balancing < 0 ? -1.0 : 1.0) * model.loads.output->torque
                                  : balancing;
   if (out >= 0) f0_(out) += output_mean;
+  if (!model.loads.gravity.isZero()) {  // weight: constant, except the planets' in their frame
+    f0_ += system_.gravity_load(c0);
+    for (const PlanetaryStage& st : model.stages)
+      for (std::size_t n = 0; n < st.planets.size(); ++n) {
+        const int p = st.planets[n];
+        const int ix = system_.dofs().index(p, Axis::X), iy = system_.dofs().index(p, Axis::Y);
+        if (ix < 0 || iy < 0) continue;
+        const PlanetWeight w{ix, iy, model.bodies[p].mass, st.planet_angles[n], st.carrier_speed};
+        planet_weights_.push_back(w);
+        const Vec3& g = model.loads.gravity;
+        f0_(ix) -= w.mass * (g.x() * std::cos(w.psi0) + g.y() * std::sin(w.psi0));
+        f0_(iy) -= w.mass * (-g.x() * std::sin(w.psi0) + g.y() * std::cos(w.psi0));
+      }
+  }
 
   // M, C0, K0 on the fixed pattern: every element that never changes.
   const std::size_t nm = model.meshes.size();
@@ -158,6 +172,12 @@ void GearOperator::residual(double t, const Vec& u, const Vec& v, const Vec& a, 
   constant_.apply(minus_f0_, u, v, a, r);  // M a + C0 v + K0 u - f0, one pass
   if (input_dof_ >= 0) r(input_dof_) -= input_->value(t);
   const Model& model = system_.model();
+  for (const PlanetWeight& w : planet_weights_) {
+    const double psi = w.psi0 + w.rate * t;
+    const Vec3& g = model.loads.gravity;
+    r(w.x) -= w.mass * (g.x() * std::cos(psi) + g.y() * std::sin(psi));
+    r(w.y) -= w.mass * (-g.x() * std::sin(psi) + g.y() * std::cos(psi));
+  }
   for (std::size_t m = 0; m < terms_->meshes().size(); ++m) {
     const MeshAtTime& x = terms_->meshes()[m];
     const MeshCoupling& mc = x.coupling;

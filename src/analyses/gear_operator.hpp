@@ -100,7 +100,15 @@ class GearOperator : public SecondOrderOperator {
   int input_dof_ = -1;
   double beta_ = 0;        ///< Rayleigh beta
   FusedProduct constant_;  ///< M a + C0 v + K0 u, row by row
-  Vec f0_;  ///< constant loads: -C v_kin omega_in (drag of the nominal motion), generator torque
+  Vec f0_;  ///< constant loads: -C v_kin omega_in (drag of the nominal motion), generator torque,
+            ///< the weight of everything but the planets
+  /// A planet's weight in its turning carrier frame: m g . e_x(psi), m g . e_y(psi) on its x, y,
+  /// psi = psi0 + rate t (added in residual).
+  struct PlanetWeight {
+    int x, y;
+    double mass, psi0, rate;
+  };
+  std::vector<PlanetWeight> planet_weights_;
   Vec minus_f0_;
   std::vector<bool> separable_;  ///< per mesh: may lose contact
   std::vector<std::vector<int>> element_slots_;

@@ -119,6 +119,23 @@ void GearSystem::compute_kinematics() {
   }
 }
 
+Vec GearSystem::gravity_load(const Configuration& config) const {
+  const int n = dofs_->size();
+  const Vec3& g = model_.loads.gravity;
+  if (g.isZero()) return Vec::Zero(n);
+  Vec u = Vec::Zero(n);
+  for (int i = 0; i < dofs_->lumped_size(); ++i) {
+    const int k = static_cast<int>(dofs_->axis_of(i));
+    if (k < 3) u(i) = body_frame(model_, dofs_->body_of(i), config).col(k).dot(g);
+  }
+  if (model_.housing)
+    for (const HousingInterface& h : model_.housing->interface) {
+      const int k = static_cast<int>(h.direction);
+      if (k < 3) u(dofs_->housing_first() + h.row) = g(k);
+    }
+  return assembler_->mass() * u;
+}
+
 std::vector<double> GearSystem::body_rotations(double input_angle) const {
   std::vector<double> r(model_.bodies.size(), 0.0);
   if (!has_kinematics()) return r;

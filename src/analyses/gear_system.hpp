@@ -23,6 +23,11 @@ class GearSystem {
 
   /// True when the loads name an input body and the train moves as one mechanism.
   bool has_kinematics() const { return kinematics_.size() > 0; }
+  /// The weight of the model under loads.gravity: f = M u_g, u_g the DOFs of a uniform
+  /// translation by g (planets' in their carrier frame at config; the housing's interface
+  /// translations, its internal coordinates 0: a Craig-Bampton basis holds the rigid motions).
+  /// FE ring DOFs get none (their weight goes through their supports). Zero without gravity.
+  Vec gravity_load(const Configuration& config) const;
   /// Rigid motion per unit input rotation (K v = 0, v[input.rz] = 1) [per rad].
   const Vec& kinematics() const { return kinematics_; }
   /// Nominal rotation of every body for an input rotation [rad] (zeros without kinematics).

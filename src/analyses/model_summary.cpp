@@ -25,8 +25,15 @@ nlohmann::json axis_values_json(const AxisValues& v) {
           {"tilt_x", v[3]},   {"tilt_y", v[4]},   {"torsion", v[5]}};
 }
 
-std::string other_name(const Model& m, int other) {
-  return other < 0 ? "ground" : m.bodies[other].name;
+// What a bearing connects its body to: a body, the ground, or the housing superelement in the
+// directions its interface map names (the others to ground): "housing (x y z)".
+std::string other_name(const Model& m, const Bearing& b, int bearing) {
+  if (b.other >= 0) return m.bodies[b.other].name;
+  std::string dirs;
+  for (int k = 0; m.housing && k < 6; ++k)
+    if (m.housing->row(bearing, static_cast<Axis>(k)) >= 0)
+      dirs += std::string(dirs.empty() ? "" : " ") + axis_name(static_cast<Axis>(k));
+  return dirs.empty() ? "ground" : "housing (" + dirs + ")";
 }
 
 // Mass of an FE shaft line's beams [kg] (added masses are the node bodies').
@@ -82,12 +89,14 @@ nlohmann::json model_summary_json(const GearSystem& system) {
     }
     meshes.push_back(j);
   }
-  for (const Bearing& b : m.bearings)
+  for (std::size_t i = 0; i < m.bearings.size(); ++i) {
+    const Bearing& b = m.bearings[i];
     bearings.push_back({{"name", b.name},
                         {"body", m.bodies[b.body].name},
-                        {"to", other_name(m, b.other)},
+                        {"to", other_name(m, b, static_cast<int>(i))},
                         {"stiffness", axis_values_json(b.stiffness)},
                         {"damping", axis_values_json(b.damping)}});
+  }
   for (const Shaft& s : m.shafts)
     shafts.push_back({{"name", s.name},
                       {"bodies", {m.bodies[s.body_a].name, m.bodies[s.body_b].name}},
@@ -236,9 +245,12 @@ std::string model_summary_text(const GearSystem& system) {
     o << line;
   }
   o << "\nbearings\n";
-  for (const Bearing& b : m.bearings)
+  for (std::size_t i = 0; i < m.bearings.size(); ++i) {
+    const Bearing& b = m.bearings[i];
     o << "  " << printable(b.name) << ": " << printable(m.bodies[b.body].name) << " to "
-      << printable(other_name(m, b.other)) << "  " << axis_values_text(b.stiffness) << "\n";
+      << printable(other_name(m, b, static_cast<int>(i))) << "  " << axis_values_text(b.stiffness)
+      << "\n";
+  }
   if (!m.shafts.empty()) o << "\nshafts\n";
   for (const ShaftLine& l : m.shaft_lines) {
     std::snprintf(line, sizeof line,

@@ -56,7 +56,9 @@ StaticSolver::StaticSolver(const GearSystem& system, const StaticSettings& setti
   std::vector<Element> els = as.elements(Configuration::initial(model));
   const int nm = static_cast<int>(model.meshes.size());
   for (std::size_t e = 0; e < els.size(); ++e) {
-    const bool fixed = els[e].kind == ElementKind::Ring || els[e].kind == ElementKind::RingSupport;
+    const bool fixed = els[e].kind == ElementKind::Ring ||
+                       els[e].kind == ElementKind::RingSupport ||
+                       els[e].kind == ElementKind::Housing;
     if (fixed) continue;
     if (static_cast<int>(e) >= nm) varying_.push_back(static_cast<int>(e));
     els[e].k.setZero();
@@ -71,7 +73,6 @@ StaticState StaticSolver::solve(const Configuration& config,
                                 const std::vector<double>& body_rotation) {
   const Model& model = system_.model();
   const Assembler& as = system_.assembler();
-  const int n = system_.dofs().size();
   const std::vector<MeshCoupling> mcs = as.mesh_couplings(config);
   const std::size_t nm = mcs.size();
   std::vector<Element> varying;
@@ -83,6 +84,7 @@ StaticState StaticSolver::solve(const Configuration& config,
     s.mesh_error[m] = model.meshes[m].error + mesh_position_error(model, static_cast<int>(m),
                                                                   mcs[m], config, body_rotation);
   s.in_contact.assign(nm, true);
+  const Vec weight = system_.gravity_load(config);
   auto scatter = [](const Element& el, const std::vector<int>& slots, double* values) {
     const int d = static_cast<int>(el.dofs.size());
     for (int j = 0; j < d; ++j)
@@ -102,7 +104,7 @@ StaticState StaticSolver::solve(const Configuration& config,
       return K;
     };
     SpMat K = stiffness();
-    Vec f = Vec::Zero(n);
+    Vec f = weight;
     if (input_ >= 0) f(input_) += model.loads.input->torque;
     // Transmission errors load the meshes: K q = f + sum_m k_m e_m g_m.
     for (std::size_t m = 0; m < nm; ++m) {

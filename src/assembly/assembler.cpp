@@ -68,6 +68,7 @@ Assembler::Assembler(const Model& model, const DofMap& dofs) : model_(model), do
         if (e.m(i, j) != 0.0) mt.emplace_back(e.dofs[i], e.dofs[j], e.m(i, j));
   }
   add_ring_elements(ring_elements_);  // constant: built once, copied into each element list
+  add_housing_element(ring_elements_);
   for (const Element& e : ring_elements_)
     for (std::size_t i = 0; i < e.dofs.size(); ++i)
       for (std::size_t j = 0; j < e.dofs.size(); ++j)
@@ -206,6 +207,17 @@ Element Assembler::mesh_element(int mesh, const MeshCoupling& mc, double factor)
 Element Assembler::bearing_element(int bearing, const Configuration& config) const {
   const Bearing& b = model_.bearings[bearing];
   RelativeMotion r = relative_motion(model_, dofs_, b.body, b.other, config);
+  // A bearing in the housing: its seat moves with the superelement's interface rows (gearbox
+  // frame), so those directions' springs act on the relative motion body - seat.
+  if (model_.housing && b.other < 0)
+    for (int k = 0; k < 6; ++k) {
+      const int row = model_.housing->row(bearing, static_cast<Axis>(k));
+      if (row < 0) continue;
+      r.dofs.push_back(dofs_.housing_first() + row);
+      r.map.conservativeResize(6, r.map.cols() + 1);
+      r.map.col(r.map.cols() - 1).setZero();
+      r.map(k, r.map.cols() - 1) = -1.0;
+    }
   // Bearing frame: the body's local frame turned by b.angle about z.
   const Mat3 frame = body_frame(model_, b.body, config) *
                      Eigen::AngleAxisd(b.angle, Vec3::UnitZ()).toRotationMatrix();
@@ -274,6 +286,20 @@ void Assembler::add_carrier_frame_terms(const Configuration&, std::vector<Elemen
       out.push_back(std::move(e));
     }
   }
+}
+
+void Assembler::add_housing_element(std::vector<Element>& out) const {
+  if (!model_.housing) return;
+  const Housing& h = *model_.housing;
+  Element el;
+  el.kind = ElementKind::Housing;
+  el.source = h.body;
+  el.name = "housing";
+  for (int i = 0; i < h.size(); ++i) el.dofs.push_back(dofs_.housing_first() + i);
+  el.k = h.stiffness;
+  el.m = h.mass;
+  el.c = h.damping;
+  out.push_back(std::move(el));
 }
 
 void Assembler::add_ring_elements(std::vector<Element>& out) const {

@@ -34,7 +34,8 @@ class Assembler {
                                 const std::vector<double>& mesh_factor = {}) const;
 
   /// One element of elements(config), by its position in that list (meshes, bearings, shafts,
-  /// carrier-frame terms, then per FE ring its beam elements, supports and foundation shares),
+  /// carrier-frame terms, per FE ring its beam elements, supports and foundation shares, then
+  /// the housing superelement),
   /// without building the others.
   Element element(int index, const Configuration& config) const;
 
@@ -74,6 +75,8 @@ class Assembler {
   void add_carrier_frame_terms(const Configuration& config, std::vector<Element>& out) const;
   /// Beam elements, supports and foundation shares of every FE ring (constant).
   void add_ring_elements(std::vector<Element>& out) const;
+  /// The housing superelement's M, K, C as one (constant) element.
+  void add_housing_element(std::vector<Element>& out) const;
   int inertial_count() const;
   /// Slot positions of a (dofs x dofs) block in the pattern.
   std::vector<int> block_slots(const std::vector<int>& dofs) const;
@@ -83,7 +86,7 @@ class Assembler {
   const DofMap& dofs_;
   SpMat pattern_;  ///< all structural entries, values zero
   SpMat mass_;
-  std::vector<Element> ring_elements_;   ///< the FE rings' (constant) elements
+  std::vector<Element> ring_elements_;   ///< the FE rings' and the housing's (constant) elements
   std::vector<std::vector<int>> slots_;  ///< per element: value index of each (i, j)
   /// Slots of a mesh on an FE ring over dofs (its coupling at ring_element), cached per mesh.
   const std::vector<int>& ring_block_slots(int mesh, int ring_element,

@@ -16,6 +16,8 @@ const char* element_kind_name(ElementKind kind) {
       return "ring";
     case ElementKind::RingSupport:
       return "ring-support";
+    case ElementKind::Housing:
+      return "housing";
   }
   return "?";
 }

@@ -9,8 +9,8 @@
 namespace hygear {
 
 /// Ring: a beam element of an FE ring; RingSupport: a rim support or the foundation's share
-/// over one element.
-enum class ElementKind { Mesh, Bearing, Shaft, Inertial, Ring, RingSupport };
+/// over one element; Housing: the housing superelement.
+enum class ElementKind { Mesh, Bearing, Shaft, Inertial, Ring, RingSupport, Housing };
 const char* element_kind_name(ElementKind kind);
 
 struct Element {

@@ -29,13 +29,11 @@ struct BodySpec {
   std::optional<GearBlank> blank;
 };
 
-/// A station of an FE shaft: a body (gear, carrier) or a named point with added mass.
+/// A station of an FE shaft: a body (gear, carrier) or a named shaft node (a ShaftNode body
+/// made when read, with its added mass and inertias).
 struct ShaftStation {
   double at = 0;  ///< axial position z [m]
-  int body = -1;  ///< the body there, or -1 for a named shaft node
-  std::string name;
-  double mass = 0, polar_inertia = 0, transverse_inertia = 0;  ///< added [kg], [kg m^2]
-  std::optional<YamlMap> where;
+  int body = -1;
 };
 struct ShaftSectionSpec {
   double to = 0;  ///< the section runs up to this axial position [m]
@@ -91,6 +89,8 @@ void read_shaft_line(YamlMap& shaft, CaseBuilder& b, const std::string& name);
 void read_bearing_position(YamlMap& bearing, CaseBuilder& b, int bearing_index);
 /// The FE shafts' node bodies and beam elements (after shafts and bearings are read).
 void build_shaft_lines(CaseBuilder& b);
+/// The housing superelement (housing_reader.cpp): its matrices, interface map and body.
+void read_housing(YamlMap& root, CaseBuilder& b);
 /// flexible_rings (FE rims of ring bodies); fills model.flexible_rings when model.ring is fe.
 void read_flexible_rings(YamlMap& root, CaseBuilder& b);
 /// Mass properties of gears from their blanks where the case gave none; checks every body.

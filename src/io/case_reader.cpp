@@ -132,6 +132,7 @@ Case read_case_text(const std::string& text, const std::string& file,
   read_shafts(root, b);
   read_bearings(root, b);
   build_shaft_lines(b);
+  read_housing(root, b);
   read_flexible_rings(root, b);
   read_loads(root, b);
   if (b.model.options.carrier_frame_terms &&

@@ -236,6 +236,14 @@ void read_loads(YamlMap& root, CaseBuilder& b) {
   if (b.model.loads.input && b.model.loads.output &&
       b.model.loads.input->body == b.model.loads.output->body)
     loads->fail("output", "input and output must be different bodies");
+  if (auto g = loads->map("gravity")) {
+    b.model.loads.gravity =
+        Vec3(g->number("x", 0, Sign::Any, "m/s^2"), g->number("y", 0, Sign::Any, "m/s^2"),
+             g->number("z", 0, Sign::Any, "m/s^2"));
+    if (b.model.loads.gravity.norm() > 1e3)
+      g->fail("y", "gravity above 1000 m/s^2: is it given in m/s^2?");
+    g->done();
+  }
   loads->done();
 }
 

@@ -84,7 +84,8 @@ void derive_mass_properties(CaseBuilder& b) {
         body.transverse_inertia = mp.transverse_inertia,
         body.derived.push_back("transverse_inertia");
     }
-    if (body.role == BodyRole::ShaftNode) continue;  // its mass is the beam's (and any added)
+    // A shaft node's mass is the beam's (and any added); the housing's is its superelement's.
+    if (body.role == BodyRole::ShaftNode || body.role == BodyRole::Housing) continue;
     auto fail = [&](const std::string& key, const std::string& what) {
       if (spec.where) spec.where->fail(key, what);
       throw InputError(model.source_file, 0, "bodies." + body.name + "." + key, what);

@@ -50,12 +50,19 @@ void read_stations(YamlMap& m, CaseBuilder& b, ShaftLineSpec& line) {
         if (o.body == s.body) st.fail("body", "'" + body.name + "' is on this shaft twice");
       for (const char* k : {"mass", "inertia", "transverse_inertia"})
         if (st.has(k)) st.fail(k, "a body station takes its mass from the body; give it there");
-    } else {
-      s.name = st.required_text("name");
-      s.mass = st.number("mass", 0, Sign::NonNegative, "kg");
-      s.polar_inertia = st.number("inertia", 0, Sign::NonNegative, "kg m^2");
-      s.transverse_inertia = st.number("transverse_inertia", 0, Sign::NonNegative, "kg m^2");
-      s.where = st;
+    } else {  // a named shaft node: a body at once, so that later entries can name it
+      Body node;
+      node.name = st.required_text("name");
+      node.role = BodyRole::ShaftNode;
+      node.mass = st.number("mass", 0, Sign::NonNegative, "kg");
+      node.polar_inertia = st.number("inertia", 0, Sign::NonNegative, "kg m^2");
+      node.transverse_inertia = st.number("transverse_inertia", 0, Sign::NonNegative, "kg m^2");
+      node.axial_position = s.at;
+      if (b.find_body(node.name) >= 0)
+        st.fail("name", "'" + node.name + "' is already the name of a body");
+      BodySpec spec;
+      spec.where = st;
+      s.body = b.add_body(std::move(node), std::move(spec));
     }
     st.done();
     line.stations.push_back(s);
@@ -151,39 +158,23 @@ void build_shaft_lines(CaseBuilder& b) {
                                       : std::max(1, static_cast<int>(std::ceil(len / hmax - 1e-9)));
       for (int i = 1; i <= n; ++i) z.push_back(i == n ? unique[k + 1] : unique[k] + len * i / n);
     }
-    // Node bodies: a body station is its body; any other position gets a shaft-node body.
+    // Node bodies: a station's body; any other position gets a plain shaft-node body.
     const int line_index = static_cast<int>(b.model.shaft_lines.size());
     int plain = 0;
     for (double zi : z) {
       int body = -1;
       for (const ShaftStation& s : spec.stations) {
         if (std::abs(s.at - zi) > kSamePosition) continue;
-        if (s.body >= 0) {
-          Body& gear = b.model.bodies[s.body];
-          if (gear.axial_position != 0 && std::abs(gear.axial_position - zi) > kSamePosition)
-            spec.where->fail("stations", "body '" + gear.name + "' has axial_position " +
-                                             std::to_string(gear.axial_position) +
-                                             " m but its station is at " + std::to_string(zi) +
-                                             " m");
-          gear.axial_position = zi;
-          for (PlanetaryStage& st : b.model.stages)  // planets share their carrier's plane
-            if (st.carrier == s.body)
-              for (int p : st.planets) b.model.bodies[p].axial_position = zi;
-          body = s.body;
-        } else {
-          Body node;
-          node.name = s.name;
-          node.role = BodyRole::ShaftNode;
-          node.mass = s.mass;
-          node.polar_inertia = s.polar_inertia;
-          node.transverse_inertia = s.transverse_inertia;
-          node.axial_position = zi;
-          if (b.find_body(node.name) >= 0)
-            s.where->fail("name", "'" + node.name + "' is already the name of a body");
-          BodySpec ns;
-          ns.where = s.where;
-          body = b.add_body(std::move(node), std::move(ns));
-        }
+        Body& gear = b.model.bodies[s.body];
+        if (gear.axial_position != 0 && std::abs(gear.axial_position - zi) > kSamePosition)
+          spec.where->fail("stations", "body '" + gear.name + "' has axial_position " +
+                                           std::to_string(gear.axial_position) +
+                                           " m but its station is at " + std::to_string(zi) + " m");
+        gear.axial_position = zi;
+        for (PlanetaryStage& st : b.model.stages)  // planets share their carrier's plane
+          if (st.carrier == s.body)
+            for (int p : st.planets) b.model.bodies[p].axial_position = zi;
+        body = s.body;
       }
       if (body < 0) {
         char name[32];

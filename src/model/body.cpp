@@ -18,6 +18,8 @@ const char* body_role_name(BodyRole role) {
       return "other";
     case BodyRole::ShaftNode:
       return "shaft-node";
+    case BodyRole::Housing:
+      return "housing";
   }
   return "?";
 }

@@ -11,7 +11,8 @@ namespace hygear {
 /// The part a body plays; planetary roles drive mode classification (Lin & Parker 1999).
 /// ShaftNode: a node of an FE shaft line that is not a gear (bearing seat, added mass,
 /// intermediate node); it carries the bending rotations rx, ry even in DOF sets without them.
-enum class BodyRole { Sun, Ring, Carrier, Planet, Gear, Other, ShaftNode };
+/// Housing: the body standing for a housing superelement (its DOFs are the superelement's).
+enum class BodyRole { Sun, Ring, Carrier, Planet, Gear, Other, ShaftNode, Housing };
 const char* body_role_name(BodyRole role);
 
 /// Eccentricity of a gear's pitch circle about its axis of rotation; it turns with the body.

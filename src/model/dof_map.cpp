@@ -26,6 +26,7 @@ DofMap::DofMap(const Model& model) : axes_(active_axes(model.dof_set)) {
     if (model.bodies[b].fixed) continue;
     const int r = model.flexible_ring_of(static_cast<int>(b));
     const bool flexible = r >= 0, solid_3d = flexible && model.flexible_rings[r].is_3d();
+    if (model.bodies[b].role == BodyRole::Housing) continue;  // its DOFs: the superelement's
     for (int k = 0; k < 6; ++k) {
       const Axis a = static_cast<Axis>(k);
       if (!carries(model.bodies[b], a)) continue;
@@ -53,6 +54,26 @@ DofMap::DofMap(const Model& model) : axes_(active_axes(model.dof_set)) {
       ring_of_.push_back(static_cast<int>(r));
     }
   }
+  if (model.housing) {
+    const Housing& h = *model.housing;
+    housing_first_ = size();
+    housing_names_.assign(h.size(), "");
+    std::vector<Axis> axis(h.size(), Axis::X);
+    for (const HousingInterface& i : h.interface) {
+      housing_names_[i.row] = model.bearings[i.bearing].name + "." + axis_name(i.direction);
+      axis[i.row] = i.direction;
+    }
+    for (int i = 0; i < h.size(); ++i) {
+      if (housing_names_[i].empty()) {
+        char q[16];
+        std::snprintf(q, sizeof q, "q%03d", i + 1);
+        housing_names_[i] = q;
+      }
+      body_of_.push_back(h.body);
+      axis_of_.push_back(axis[i]);
+      ring_of_.push_back(-1);
+    }
+  }
 }
 
 int DofMap::index(int body, Axis axis) const {
@@ -65,6 +86,7 @@ std::string DofMap::label(int dof) const {
 }
 
 std::string DofMap::coordinate(int dof) const {
+  if (housing_first_ >= 0 && dof >= housing_first_) return housing_names_[dof - housing_first_];
   const int r = ring_of_[dof];
   if (r < 0) return axis_name(axis_of_[dof]);
   const int local = dof - ring_first_[r];
@@ -84,6 +106,7 @@ std::string DofMap::coordinate(int dof) const {
 }
 
 bool DofMap::is_rotation(int dof) const {
+  // (A housing's internal coordinates have axis X: not rotations.)
   if (ring_of_[dof] >= 0 && reduced_[ring_of_[dof]]) return false;
   const Axis a = axis_of_[dof];
   return a == Axis::RX || a == Axis::RY || a == Axis::RZ;

@@ -41,6 +41,9 @@ class DofMap {
   int ring_of(int dof) const { return ring_of_[dof]; }
   /// Number of rigid-body DOFs (they come first).
   int lumped_size() const { return lumped_; }
+  /// First DOF of the housing superelement (its rows in order, after the FE rings), or -1.
+  /// Labels: housing.<bearing>.<direction> for interface rows, housing.q001, ... otherwise.
+  int housing_first() const { return housing_first_; }
 
  private:
   std::vector<Axis> axes_;
@@ -52,6 +55,8 @@ class DofMap {
   std::vector<bool> reduced_;  ///< per ring: modal coordinates (named mode001, ...)
   std::vector<int> solid_;     ///< per ring: 2 plane stress (x, y), 3 solid (x, y, z), 0 beam
   int lumped_ = 0;
+  int housing_first_ = -1;
+  std::vector<std::string> housing_names_;
 };
 
 }  // namespace hygear

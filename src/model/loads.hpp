@@ -3,6 +3,8 @@
 #include <optional>
 #include <string>
 
+#include "core/types.hpp"
+
 namespace hygear {
 
 struct TorqueLoad {
@@ -24,6 +26,9 @@ struct TorqueLoad {
 struct Loads {
   std::optional<TorqueLoad> input;   ///< driven body
   std::optional<TorqueLoad> output;  ///< body whose rotation reacts the input (held in statics)
+  /// Acceleration of gravity in the gearbox frame [m/s^2] (zero: no weight). Every body, FE
+  /// shaft and the housing carry their weight M u_g (static and transient); FE rings do not.
+  Vec3 gravity = Vec3::Zero();
 };
 
 }  // namespace hygear

@@ -1,6 +1,7 @@
 #pragma once
 // The model description: everything the assembly needs, nothing about how it is solved.
 // Built by io/case_reader from a YAML case (or directly in tests).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,7 @@
 #include "model/body.hpp"
 #include "model/dof.hpp"
 #include "model/gear_mesh.hpp"
+#include "model/housing.hpp"
 #include "model/loads.hpp"
 #include "model/planetary_stage.hpp"
 #include "model/ring_fe.hpp"
@@ -41,6 +43,8 @@ struct Model {
   std::vector<PlanetaryStage> stages;
   /// FE rings in use (empty with model.ring: rigid, whatever the case describes).
   std::vector<FlexibleRing> flexible_rings;
+  /// The housing superelement (bearings on its interface act against it, not the ground).
+  std::optional<Housing> housing;
   Loads loads;
 
   /// Index of the body called name, or -1.
