@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analyses/bearing_force.hpp"
 #include "assembly/shared_pattern.hpp"
 #include "core/errors.hpp"
 
@@ -288,16 +289,7 @@ void GearOperator::bearing_forces(double t, const Vec& u, const Vec& v, BearingF
     const Element& e = src >= 0 ? fixed_bearings_[src] : terms_->elements()[-1 - src].element;
     const int body = model.bearings[b].body;
     const Mat3 frame = body_frame(model, body, terms_->configuration());
-    Vec3 f = Vec3::Zero();  // fixed frame, on the body (the spring pulls it back: -k u)
-    for (std::size_t i = 0; i < e.dofs.size(); ++i) {
-      if (dofs.body_of(e.dofs[i]) != body) continue;
-      const int axis = static_cast<int>(dofs.axis_of(e.dofs[i]));
-      if (axis > 2) continue;
-      double gi = 0;
-      for (std::size_t j = 0; j < e.dofs.size(); ++j)
-        gi += e.k(i, j) * u(e.dofs[j]) + (e.c.size() ? e.c(i, j) * v(e.dofs[j]) : 0.0);
-      f -= gi * frame.col(axis);
-    }
+    const Vec3 f = bearing_force_on_body(dofs, e, body, frame, u, &v);
     out.radial[b] = std::hypot(f.x(), f.y());
     out.axial[b] = f.z();
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "analyses/bearing_force.hpp"
 #include "analyses/ring_results.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
@@ -193,6 +194,43 @@ void write_mesh_table(const GearSystem& system, const StaticState& s, const std:
   csv.close();
 }
 
+// Bearing loads (static_bearings.csv) and their summary entries.
+nlohmann::json write_bearing_table(const GearSystem& system, const Configuration& config,
+                                   const StaticState& s, const std::string& path) {
+  const Model& model = system.model();
+  const std::vector<Vec3> f = static_bearing_forces(system, config, s.q);
+  output::CsvWriter csv(
+      path, {"bearing", "body", "force_x_N", "force_y_N", "force_z_N", "radial_N", "axial_N",
+             "radial_stiffness_x_N_per_m", "radial_stiffness_y_N_per_m"});
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t b = 0; b < f.size(); ++b) {
+    const Bearing& br = model.bearings[b];
+    const double radial = std::hypot(f[b].x(), f[b].y());
+    csv.row({br.name, model.bodies[br.body].name},
+            {f[b].x(), f[b].y(), f[b].z(), radial, f[b].z(), br.stiffness[0], br.stiffness[1]});
+    j[br.name] = {{"radial_N", radial}, {"axial_N", f[b].z()}};
+  }
+  csv.close();
+  return j;
+}
+
+// Deflection lines of the FE shafts (static_shafts.csv): every node's displacement and slopes.
+void write_shaft_table(const GearSystem& system, const StaticState& s, const std::string& path) {
+  const Model& model = system.model();
+  output::CsvWriter csv(path, {"shaft", "node", "z_m", "u_x_m", "u_y_m", "u_z_m", "theta_x_rad",
+                               "theta_y_rad", "theta_z_rad"});
+  for (const ShaftLine& line : model.shaft_lines)
+    for (std::size_t i = 0; i < line.nodes.size(); ++i) {
+      std::vector<double> row = {line.positions[i]};
+      for (int k = 0; k < 6; ++k) {
+        const int d = system.dofs().index(line.nodes[i], static_cast<Axis>(k));
+        row.push_back(d >= 0 ? s.q(d) : 0.0);
+      }
+      csv.row({line.name, model.bodies[line.nodes[i]].name}, row);
+    }
+  csv.close();
+}
+
 }  // namespace
 
 nlohmann::json run_static_analysis(GearSystem& system, const StaticSettings& settings,
@@ -236,6 +274,17 @@ nlohmann::json run_static_analysis(GearSystem& system, const StaticSettings& set
                                     {"flank", system.assembler().flank(static_cast<int>(m))}};
   j["meshes"] = meshes;
   j["tables"] = {"static_mesh_forces.csv"};
+  if (!model.bearings.empty()) {
+    j["bearings"] = write_bearing_table(system, ref, s, out_dir + "/static_bearings.csv");
+    j["tables"].push_back("static_bearings.csv");
+  }
+  if (!model.shaft_lines.empty()) {
+    write_shaft_table(system, s, out_dir + "/static_shafts.csv");
+    j["tables"].push_back("static_shafts.csv");
+  }
+  if (!model.loads.gravity.isZero())
+    j["gravity_m_per_s2"] = {model.loads.gravity.x(), model.loads.gravity.y(),
+                             model.loads.gravity.z()};
   for (std::size_t r = 0; r < model.flexible_rings.size(); ++r) {
     const std::string name =
         r == 0 ? "static_ring.csv" : "static_ring" + std::to_string(r + 1) + ".csv";

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "analyses/bearing_linearisation.hpp"
 #include "analyses/export_matrices.hpp"
 #include "analyses/modal_analysis.hpp"
 #include "analyses/model_summary.hpp"
@@ -121,6 +122,8 @@ int execute(Command command, const CommonOptions& opt) {
     fs::remove(fs::path(opt.out_dir) / "summary.json", ec);
   }
   io::Case c = io::read_case(opt.case_path, opt.overrides);
+  nlohmann::json linearised;  // load-dependent bearings at their static load
+  c.model = linearise_bearings(std::move(c.model), c.analyses.statics, &linearised);
   GearSystem system(std::move(c.model));
   const Model& model = system.model();
 
@@ -135,6 +138,7 @@ int execute(Command command, const CommonOptions& opt) {
                             {"overrides", opt.overrides},
                             {"hygear_version", HYGEAR_VERSION},
                             {"model", model_summary_json(system)}};
+  if (!linearised.is_null()) summary["bearing_linearisation"] = linearised;
   if (const nlohmann::json red = ring_reduction_report(system); !red.is_null()) {
     summary["ring_reduction"] = red;
     std::printf(

@@ -145,6 +145,15 @@ void read_bearings(YamlMap& root, CaseBuilder& b) {
       d->done();
     }
     br.angle = deg2rad(m.number("angle_deg", 0, Sign::Any, "deg"));
+    if (auto law = m.map("load_dependent")) {
+      br.law_exponent = law->bounded("exponent_n", 0, 1, 100, "-");
+      if (!law->has("exponent_n"))
+        law->fail_missing("exponent_n", "missing; k ~ F^(1/n): 3 for balls, 10 for rollers");
+      br.law_reference_load = law->required_number("reference_load", Sign::Positive, "N");
+      law->done();
+      if (br.stiffness[0] == 0 && br.stiffness[1] == 0)
+        m.fail("load_dependent", "needs the radial stiffness at the reference load");
+    }
     m.done();
     b.model.bearings.push_back(br);
   }

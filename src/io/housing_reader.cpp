@@ -43,16 +43,23 @@ Mat read_square_matrix(const std::string& file, const std::string& key) {
     fail("expected '%%MatrixMarket matrix coordinate real general' (or symmetric), got '" + line +
          "'");
   const bool lower_only = symmetry == "symmetric";
+  bool sized = false;
   while (std::getline(in, line)) {
     ++n;
-    if (!line.empty() && line[0] != '%') break;
+    if (!line.empty() && line[0] != '%') {
+      sized = true;
+      break;
+    }
   }
+  if (!sized) fail("ends before the size line 'rows columns entries'");
   long rows = 0, cols = 0, entries = 0;
   {
     std::istringstream d(line);
-    if (!(d >> rows >> cols >> entries) || rows <= 0 || cols <= 0 || entries < 0)
+    std::string rest;
+    if (!(d >> rows >> cols >> entries) || (d >> rest) || rows <= 0 || cols <= 0 || entries < 0)
       fail("expected the size line 'rows columns entries', got '" + line + "'");
   }
+  if (entries == 0) fail("announces no entries: the matrix would be zero");
   if (rows != cols)
     fail("a superelement matrix must be square, got " + std::to_string(rows) + " x " +
          std::to_string(cols));
@@ -72,8 +79,16 @@ Mat read_square_matrix(const std::string& file, const std::string& key) {
       fail("entry (" + std::to_string(i) + ", " + std::to_string(j) + ") outside the " +
            std::to_string(rows) + " x " + std::to_string(cols) + " matrix");
     if (!std::isfinite(v)) fail("entry is not a finite number");
+    if (lower_only && i < j)
+      fail("entry (" + std::to_string(i) + ", " + std::to_string(j) +
+           ") above the diagonal: a symmetric Matrix Market file stores the lower triangle only");
     A(i - 1, j - 1) += v;
     if (lower_only && i != j) A(j - 1, i - 1) += v;
+  }
+  while (std::getline(in, line)) {  // nothing but blank or comment lines may follow
+    ++n;
+    if (line.find_first_not_of(" \t\r") != std::string::npos && line[0] != '%')
+      fail("more entries than the " + std::to_string(entries) + " the size line announces");
   }
   const double scale = A.cwiseAbs().maxCoeff();
   const double asym = (A - A.transpose()).cwiseAbs().maxCoeff();
