@@ -86,6 +86,30 @@ TEST_CASE("the GRC 750 kW case runs unchanged through the same path", "[cases]")
   check_gearbox(j, j["static"]["input_torque_Nm"].get<double>());
 }
 
+TEST_CASE("the drivetrain case runs with FE shafts, housing and gravity", "[cases][shafts]") {
+  const nlohmann::json j =
+      run_case("wtg-1.5mw-drivetrain", "--duration 0.05 --set analyses.transient.skip=0.01");
+  CHECK(j["model"]["dof_set"] == "full");
+  CHECK(j["model"]["dofs"] == 323);
+  CHECK(j["model"]["fe_shafts"].size() == 4);
+  const double ratio = j["static"]["speed_ratio_output_per_input"];
+  CHECK(std::abs(ratio) == Approx(81.49).epsilon(1e-3));
+  // The weight exerts no torque about the axes: the torque balance is the lumped model's.
+  CHECK(j["static"]["output_torque_Nm"].get<double>() == Approx(-880e3 / ratio).epsilon(1e-6));
+  CHECK(j["static"]["gravity_m_per_s2"][1] == -9.81);
+  // The main bearings carry the rotor's weight (24.5 t) and more (its overhang).
+  const double main_a = j["static"]["bearings"]["main-a"]["radial_N"];
+  const double main_b = j["static"]["bearings"]["main-b"]["radial_N"];
+  CHECK(main_a > 24530 * 9.81);
+  CHECK(main_b < main_a);
+  for (const char* mesh : {"sun-planet1", "h1-h2", "h3-h4"}) {
+    INFO(mesh);
+    CHECK(j["dynamic"]["dynamic_load_factor"][mesh].get<double>() > 1.0);
+    CHECK(j["dynamic"]["dynamic_load_factor"][mesh].get<double>() < 3.0);
+  }
+  CHECK(j["modal"]["frequencies_hz"].size() == 323);
+}
+
 TEST_CASE("the Lin & Parker case reports its published modes in summary.json", "[cases]") {
   const nlohmann::json j = run_case("lin-parker-1999");
   CHECK(j["model"]["dofs"] == 18);
