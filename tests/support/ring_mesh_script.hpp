@@ -10,28 +10,20 @@
 #include <string>
 
 #include "io/gmsh_reader.hpp"
+#include "support/case_text.hpp"
 
 namespace hygear::test {
 
 class RingMeshScript {
  public:
-  RingMeshScript() {
-    static std::atomic<int> counter{0};
-    dir_ = std::filesystem::temp_directory_path() /
-           ("hygear-ringmesh-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    std::filesystem::create_directories(dir_);
-  }
-  ~RingMeshScript() {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
+  RingMeshScript() = default;
   RingMeshScript(const RingMeshScript&) = delete;
   RingMeshScript& operator=(const RingMeshScript&) = delete;
 
   /// Runs the script with args (plus -o) and returns the mesh file's path (removed with this
   /// object).
   std::string file(const std::string& args) {
-    const std::string file = (dir_ / ("mesh" + std::to_string(count_++) + ".msh")).string();
+    const std::string file = (dir_.path() / ("mesh" + std::to_string(count_++) + ".msh")).string();
     const std::string cmd = "/usr/bin/python3 " + std::string(HYGEAR_SOURCE_DIR) +
                             "/meshes/make_ring_mesh.py " + args + " -o " + file + " > /dev/null";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
@@ -44,10 +36,10 @@ class RingMeshScript {
   }
 
   /// A path in the folder (for files a test writes itself).
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return (dir_.path() / name).string(); }
 
  private:
-  std::filesystem::path dir_;
+  TempFolder dir_;
   int count_ = 0;
 };
 

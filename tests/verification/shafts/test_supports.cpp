@@ -2,7 +2,6 @@
 // superelement reproduces its own frequencies (as computed by meshes/make_housing.py) and
 // survives an export -> import round trip; gravity loads every body, shaft and the planets in
 // their turning frame; load-dependent bearings are linearised at their static load.
-#include <unistd.h>
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -71,16 +70,8 @@ TEST_CASE("a superelement written by HyGear and read back keeps its frequencies 
           "[verification][housing]") {
   const io::Case c = io::read_case(test::source_path("cases/wtg-1.5mw-drivetrain"));
   const Housing& h = *c.model.housing;
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("hygear-housing-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  struct Cleanup {
-    std::filesystem::path p;
-    ~Cleanup() {
-      std::error_code ignored;
-      std::filesystem::remove_all(p, ignored);
-    }
-  } cleanup{dir};
+  const test::TempFolder folder;
+  const std::filesystem::path& dir = folder.path();
   output::write_matrix_market((dir / "K.mtx").string(), SpMat(h.stiffness.sparseView()), "K");
   output::write_matrix_market((dir / "M.mtx").string(), SpMat(h.mass.sparseView()), "M");
   std::filesystem::copy_file(test::source_path("meshes/housing/wtg-1.5mw/interface.txt"),
