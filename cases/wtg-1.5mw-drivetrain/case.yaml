@@ -120,14 +120,17 @@ shafts:
       - {to: 0.80, outer_diameter: 0.20927}  # [wtg] the default case's sun shaft
       - {to: 1.90, outer_diameter: 0.34878}  # [assumed] H1's bore
   - name: iss                                # H2 (pinion) and H3 (wheel)
-    outer_diameter: 0.23717                  # [wtg]
+    outer_diameter: 0.30                     # [assumed] the 1.1 m span between the housing
+    max_element_length: 0.1572               #   walls needs more than the default case's 0.237
+                                             #   m (H2-H3 shaft deflection 0.6 -> 0.2 mm)
     stations:
       - {at: 0.80, name: iss-start}
       - {at: 1.35, body: h2}
       - {at: 1.65, body: h3}
       - {at: 1.90, name: iss-end}
   - name: hss                                # H4 (pinion), brake disc, coupling hub
-    outer_diameter: 0.14                     # [assumed] 0.10 m (GRC HSS) x 1.395
+    outer_diameter: 0.20                     # [assumed] over the 1.1 m span (GRC HSS 0.10 m
+    max_element_length: 0.12                 #   x 1.395 = 0.14 m sags 0.7 mm at H4)
     stations:
       - {at: 0.80, name: hss-start}
       - {at: 1.65, body: h4}
@@ -142,24 +145,25 @@ shafts:
     tilt: 2.0e5
     damping: {torsion: 325, radial: 2.0e3}   # [assumed] 2 % of critical on the generator
 
-bearings:                                    # at their axial positions; radial split evenly
-  # between the two bearings of a shaft (the default case's value at the gear, / 2), axial on
-  # one (locating) bearing; damping 2 % of critical [assumed] as in the default case
+bearings:                                    # at their axial positions; each bearing of a
+  # shaft's pair gets the default case's radial stiffness at the gear (the lumped bearing
+  # stands for the pair), axial on the rear (locating) bearing; damping 2 % of critical
+  # [assumed] as in the default case
   - {name: main-a, shaft: main, at: -2.30, radial: 9.10e9, tilt: 3.03e6,
      damping: {radial: 1.9e5}}               # [NREL5MW scaled] INP-A CARB x tau^(1/3)
   - {name: main-b, shaft: main, at: -1.10, radial: 9.34e9, axial: 2.46e8,
      damping: {radial: 1.9e5, axial: 3.5e4}} # [NREL5MW scaled] INP-B SRB
   - {name: carrier-bearing, shaft: main, at: -0.25, radial: 1.33e9, axial: 4.00e7,
      damping: {radial: 8.2e4, axial: 1.4e4}} # [wtg]
-  - {name: lss-a, shaft: lss, at: 0.80, radial: 6.15e8, damping: {radial: 2.6e4}}
-  - {name: lss-b, shaft: lss, at: 1.90, radial: 6.15e8, axial: 5.52e7,
-     damping: {radial: 2.6e4, axial: 1.1e4}} # [wtg] h1-bearing / 2
-  - {name: iss-a, shaft: iss, at: 0.80, radial: 9.26e8, damping: {radial: 2.0e4}}
-  - {name: iss-b, shaft: iss, at: 1.90, radial: 9.26e8, axial: 9.20e7,
-     damping: {radial: 2.0e4, axial: 8.6e3}} # [wtg] (h2 + h3 bearings) / 2
-  - {name: hss-a, shaft: hss, at: 0.80, radial: 3.11e8, damping: {radial: 2.8e3}}
-  - {name: hss-b, shaft: hss, at: 1.90, radial: 3.11e8, axial: 1.67e8,
-     damping: {radial: 2.8e3, axial: 2.8e3}} # [wtg] h4-bearing / 2
+  - {name: lss-a, shaft: lss, at: 0.80, radial: 1.23e9, damping: {radial: 5.2e4}}
+  - {name: lss-b, shaft: lss, at: 1.90, radial: 1.23e9, axial: 5.52e7,
+     damping: {radial: 5.2e4, axial: 1.1e4}} # [wtg] h1-bearing
+  - {name: iss-a, shaft: iss, at: 0.80, radial: 1.23e9, damping: {radial: 2.9e4}}
+  - {name: iss-b, shaft: iss, at: 1.90, radial: 1.23e9, axial: 9.20e7,
+     damping: {radial: 2.9e4, axial: 8.6e3}} # [wtg] h3-bearing (h2's 6.21e8 is softer)
+  - {name: hss-a, shaft: hss, at: 0.80, radial: 6.21e8, damping: {radial: 5.5e3}}
+  - {name: hss-b, shaft: hss, at: 1.90, radial: 6.21e8, axial: 1.67e8,
+     damping: {radial: 5.5e3, axial: 2.8e3}} # [wtg] h4-bearing
   - {name: generator-bearings, body: generator, radial: 1.0e9, axial: 1.0e8, tilt: 2.0e7,
      damping: {radial: 2.4e4, axial: 7.7e3, tilt: 1.4e3}}   # [assumed]
 

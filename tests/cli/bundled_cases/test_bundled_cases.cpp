@@ -90,7 +90,7 @@ TEST_CASE("the drivetrain case runs with FE shafts, housing and gravity", "[case
   const nlohmann::json j =
       run_case("wtg-1.5mw-drivetrain", "--duration 0.05 --set analyses.transient.skip=0.01");
   CHECK(j["model"]["dof_set"] == "full");
-  CHECK(j["model"]["dofs"] == 323);
+  CHECK(j["model"]["dofs"] == 341);
   CHECK(j["model"]["fe_shafts"].size() == 4);
   const double ratio = j["static"]["speed_ratio_output_per_input"];
   CHECK(std::abs(ratio) == Approx(81.49).epsilon(1e-3));
@@ -107,7 +107,7 @@ TEST_CASE("the drivetrain case runs with FE shafts, housing and gravity", "[case
     CHECK(j["dynamic"]["dynamic_load_factor"][mesh].get<double>() > 1.0);
     CHECK(j["dynamic"]["dynamic_load_factor"][mesh].get<double>() < 3.0);
   }
-  CHECK(j["modal"]["frequencies_hz"].size() == 323);
+  CHECK(j["modal"]["frequencies_hz"].size() == 341);
 }
 
 TEST_CASE("the Lin & Parker case reports its published modes in summary.json", "[cases]") {
