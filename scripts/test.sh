@@ -37,6 +37,8 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   # the lighter 3-D contact, VTK and error tests already run under the sanitizers.
   slow+='|a very stiff 3-D rim reproduces|strategies agree on a 3-D rim'
   slow+='|with a fixed outer surface|share equally on a 3-D rim'
+  # The housing script (Python, 25 s) regenerates the bundled superelement: no C++ to check.
+  slow+='|the housing script regenerates'
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --output-on-failure -j "$(nproc)" -LE "study|heavy" -E "$slow")
 

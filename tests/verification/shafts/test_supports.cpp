@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,6 +46,19 @@ std::string weighted_shaft(double L, double D, int elements, const std::string& 
   return y.str();
 }
 
+// The drivetrain case with its housing files taken from dir (stiffness, mass, interface names).
+Housing housing_from(const std::filesystem::path& dir, const std::string& stiffness,
+                     const std::string& mass, const std::string& interface) {
+  std::string yaml = test::read_file(test::source_path("cases/wtg-1.5mw-drivetrain/case.yaml"));
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"stiffness.mtx", stiffness},
+                                 {"mass.mtx", mass},
+                                 {"interface.txt", interface}}) {
+    const std::string old = "../../meshes/housing/wtg-1.5mw/" + from;
+    yaml.replace(yaml.find(old), old.size(), (dir / to).string());
+  }
+  return *test::case_from_yaml(yaml).model.housing;
+}
+
 }  // namespace
 
 TEST_CASE("the housing superelement reproduces the frequencies of its generator",
@@ -76,18 +90,11 @@ TEST_CASE("a superelement written by HyGear and read back keeps its frequencies 
   output::write_matrix_market((dir / "M.mtx").string(), SpMat(h.mass.sparseView()), "M");
   std::filesystem::copy_file(test::source_path("meshes/housing/wtg-1.5mw/interface.txt"),
                              dir / "interface.txt");
-  std::string yaml = test::read_file(test::source_path("cases/wtg-1.5mw-drivetrain/case.yaml"));
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"stiffness.mtx", "K.mtx"},
-                                 {"mass.mtx", "M.mtx"},
-                                 {"interface.txt", "interface.txt"}}) {
-    const std::string old = "../../meshes/housing/wtg-1.5mw/" + from;
-    yaml.replace(yaml.find(old), old.size(), (dir / to).string());
-  }
-  const io::Case back = test::case_from_yaml(yaml);
-  const Vec f0 = housing_frequencies_hz(h), f1 = housing_frequencies_hz(*back.model.housing);
+  const Housing back = housing_from(dir, "K.mtx", "M.mtx", "interface.txt");
+  const Vec f0 = housing_frequencies_hz(h), f1 = housing_frequencies_hz(back);
   REQUIRE(f0.size() == f1.size());
   for (int i = 0; i < f0.size(); ++i) CHECK(f1(i) == Approx(f0(i)).epsilon(1e-10));
-  CHECK(back.model.housing->interface.size() == h.interface.size());
+  CHECK(back.interface.size() == h.interface.size());
 }
 
 TEST_CASE("bearings in the housing act against its seats, the others against the ground",
@@ -190,4 +197,25 @@ TEST_CASE("load-dependent bearings: k = k_ref (F / F_ref)^(1/n) at the static lo
     CHECK(report["bearings"][0]["static_radial_load_N"].get<double>() ==
           Approx(W / 2).epsilon(1e-9));
   }
+}
+
+TEST_CASE("the housing script regenerates the bundled superelement", "[verification][housing]") {
+  // Run again, meshes/make_housing.py writes the bundled superelement (its own checks - patch
+  // test, bending, rigid-body modes - make it exit non-zero if they fail).
+  const test::TempFolder folder;
+  const std::string out = (folder.path() / "housing").string();
+  const std::string cmd = "OMP_NUM_THREADS=1 /usr/bin/python3 " +
+                          test::source_path("meshes/make_housing.py") + " -o " + out + " > " + out +
+                          ".log 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  // The same matrices to rounding (another BLAS may change the last digits) and the same map.
+  const Housing bundled =
+      io::read_case(test::source_path("cases/wtg-1.5mw-drivetrain")).model.housing.value();
+  const Housing again =
+      housing_from(folder.path() / "housing", "stiffness.mtx", "mass.mtx", "interface.txt");
+  REQUIRE(again.size() == bundled.size());
+  CHECK((again.stiffness - bundled.stiffness).norm() <= 1e-9 * bundled.stiffness.norm());
+  CHECK((again.mass - bundled.mass).norm() <= 1e-9 * bundled.mass.norm());
+  CHECK(test::read_file(out + "/interface.txt") ==
+        test::read_file(test::source_path("meshes/housing/wtg-1.5mw/interface.txt")));
 }
