@@ -33,7 +33,8 @@ Studies (each a function below, timed and printed):
              variant (--variants): load sharing, HSS and MSS dynamic load factors (Figs 18-19)
   mechanism  for b, c, d at the angles of their lowest and highest HSS load factor: hygear
              transient (every step) -> mesh-force amplitudes at f_planet, f_MSS, f_HSS, 2 f_HSS;
-             hygear modal -> the modes within 5 % of f_MSS that reach into the HSS mesh
+             hygear modal -> the modes within 5 % of f_MSS that reach into the HSS mesh and
+             those within 10 % of f_HSS with >= 1 % of their strain energy in it
   speed      hygear sweep of loads.input.speed_rpm = 0.6..1.4 x rated (25 points) and 0.9..1.1 x
              rated (21 points, 1 % steps) for a and d
 
@@ -417,7 +418,8 @@ def _crossings(rows, fm, lo, hi):
             s_obs = sum(float(r[k]) for k in cols)
             for exc, f0 in fm.items():
                 s_exc = sum(float(r[k]) for k in fam[exc])
-                ind = math.sqrt(s_obs * s_exc)
+                # max(0, .): a rigid-body (0 Hz) mode's shares are 0/0 noise and can be negative
+                ind = math.sqrt(max(s_obs * s_exc, 0.0))
                 for h in (1, 2):
                     if ind >= MODE_SHARE and lo * h * f0 <= f <= hi * h * f0:
                         cand.append(dict(mode=int(r["mode"]), frequency_hz=f, indicator=ind,
@@ -545,21 +547,28 @@ def study_mechanism(c):
                               (("f_planet", fm["planet"]), ("f_MSS", fm[MSS]), ("f_HSS", fm[HSS]),
                                ("2f_HSS", 2 * fm[HSS]))}
             run([c.hygear, "modal", c.cases[key], "-o", sub + "-modal", "-q"] + extra)
-            modes = []
+            modes, modes_hss = [], []
             for r in read_csv(os.path.join(sub + "-modal", "modal_strain_energy.csv")):
                 f = float(r["frequency_hz"])
+                m = dict(frequency_hz=f, share_HSS=float(r[HSS]), share_MSS=float(r[MSS]),
+                         share_planet=sum(float(v) for k, v in r.items()
+                                          if k.startswith(("sun-planet", "ring-planet"))))
                 if abs(f / fm[MSS] - 1) <= 0.05 and float(r[HSS]) >= 1e-3:
-                    modes.append(dict(frequency_hz=f, share_HSS=float(r[HSS]), share_MSS=float(r[MSS]),
-                                      share_planet=sum(float(v) for k, v in r.items()
-                                                       if k.startswith(("sun-planet", "ring-planet")))))
+                    modes.append(m)
+                if abs(f / fm[HSS] - 1) <= 0.10 and float(r[HSS]) >= 1e-2:
+                    modes_hss.append(m)
             res[tag] = dict(angle_deg=a, dlf_HSS=float(kv[i]), force_amplitude_N=spec,
-                            modes_within_5pct_of_f_MSS_with_HSS_share_ge_0p1pct=modes)
+                            modes_within_5pct_of_f_MSS_with_HSS_share_ge_0p1pct=modes,
+                            modes_within_10pct_of_f_HSS_with_HSS_share_ge_1pct=modes_hss)
             print(f"  {key} at {a:g}° (HSS K_v {kv[i]:.4f}): {HSS} force amplitude at f_MSS "
                   f"{spec[HSS]['f_MSS'] / 1e3:.2f} kN, f_HSS {spec[HSS]['f_HSS'] / 1e3:.2f} kN, 2 f_HSS "
                   f"{spec[HSS]['2f_HSS'] / 1e3:.2f} kN; {MSS} at f_MSS {spec[MSS]['f_MSS'] / 1e3:.2f} kN; modes "
                   f"within 5 % of f_MSS = {fm[MSS]:.1f} Hz coupled to {HSS}: "
                   + (", ".join(f"{m['frequency_hz']:.2f} Hz (planet {100 * m['share_planet']:.0f} %, "
-                               f"{HSS} {100 * m['share_HSS']:.2f} %)" for m in modes) or "none"), flush=True)
+                               f"{HSS} {100 * m['share_HSS']:.2f} %)" for m in modes) or "none")
+                  + f"; within 10 % of f_HSS = {fm[HSS]:.1f} Hz with {HSS} share >= 1 %: "
+                  + (", ".join(f"{m['frequency_hz']:.2f} Hz ({HSS} {100 * m['share_HSS']:.1f} %, "
+                               f"{MSS} {100 * m['share_MSS']:.1f} %)" for m in modes_hss) or "none"), flush=True)
         out[key] = res
     c.put("mechanism", out)
 

@@ -3,8 +3,8 @@
 # default case cases/wtg-1.5mw (36 DOFs), the drivetrain case cases/wtg-1.5mw-drivetrain as
 # bundled (FE shafts main, lss, iss, hss with their default mesh, the housing superelement), and
 # the drivetrain with its four FE shafts refined to about 100, 300 and 1000 shaft nodes in total
-# (`--set shafts.I.elements=N` on shafts 0-3: 14 segments between stations, bearings and section
-# steps, so 14 N + 4 nodes), each with the default strategy (`auto`), plus the ~300-node model
+# (`--set shafts.I.max_element_length=h` on shafts 0-3, 7.45 m of shaft in all: h = 0.075,
+# 0.025, 0.0075 m), each with the default strategy (`auto`), plus the ~300-node model
 # refactorising every step (`--strategy refactor`). Prints per case the DOFs and shaft nodes
 # (summary.json `model`), steps, numeric factorizations, microseconds per step (the transient's
 # own loop time from its log line "transient done: ... (X us per step)"; summary.json has no
@@ -23,18 +23,18 @@ python=/usr/bin/python3
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 skip=$(awk -v d="$duration" 'BEGIN { print d / 10 }')  # the cases' skip (0.3 s) exceeds a short run
-refine() {  # elements per segment -> --set options for the four FE shafts (entries 0-3)
+refine() {  # largest element length [m] -> --set options for the four FE shafts (entries 0-3)
   local i
-  for i in 0 1 2 3; do printf -- '--set shafts.%d.elements=%d ' "$i" "$1"; done
+  for i in 0 1 2 3; do printf -- '--set shafts.%d.max_element_length=%s ' "$i" "$1"; done
 }
 # label | case | extra options
 cases=(
   "lumped wtg-1.5mw|cases/wtg-1.5mw/case.yaml|"
   "drivetrain, bundled|cases/wtg-1.5mw-drivetrain/case.yaml|"
-  "drivetrain, ~100 shaft nodes|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 7)"
-  "drivetrain, ~300 shaft nodes|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 21)"
-  "drivetrain, ~1000 shaft nodes|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 71)"
-  "drivetrain, ~300 nodes, refactor|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 21)--strategy refactor"
+  "drivetrain, ~100 shaft nodes|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 0.075)"
+  "drivetrain, ~300 shaft nodes|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 0.025)"
+  "drivetrain, ~1000 shaft nodes|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 0.0075)"
+  "drivetrain, ~300 nodes, refactor|cases/wtg-1.5mw-drivetrain/case.yaml|$(refine 0.025)--strategy refactor"
 )
 run() {  # index round
   local label case extra dir us
