@@ -91,3 +91,18 @@ def save_figure(fig, folder, stem, dpi, saved):
     plt.close(fig)
     saved.append(path)
     print(f"  figure {os.path.relpath(path)}")
+
+
+def write_digest(path, digest, partial):
+    """Writes results.json; a partial run (--only) merges its results and figures into the
+    digest already there when that one was made with the same settings."""
+    if partial and os.path.isfile(path):
+        with open(path) as f:
+            old = json.load(f)
+        if old.get("settings") == digest["settings"]:
+            merged = collections.OrderedDict(old.get("results", {}))
+            merged.update(digest["results"])
+            digest["results"] = merged
+            digest["figures"] = sorted(set(old.get("figures", [])) | set(digest["figures"]))
+    with open(path, "w") as f:
+        json.dump(digest, f, indent=1)

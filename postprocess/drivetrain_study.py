@@ -63,7 +63,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from cli_runs import RunError, fmt, read_csv, read_json, ready_to_run, run, run_studies, save_figure  # noqa: E402
+from cli_runs import RunError, fmt, read_csv, read_json, ready_to_run, run, run_studies, save_figure, write_digest  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DPI = 110
@@ -725,16 +725,7 @@ def main(argv=None):
         figures=[os.path.basename(f) for f in c.figures],
         runtime_s=dict(times, sweeps=c.sweep_times, total=total), failures=failures)
     path = os.path.join(c.fig_dir, "results.json")
-    if only and os.path.isfile(path):  # a partial run updates the digest
-        with open(path) as f:
-            old = json.load(f)
-        if old.get("settings") == digest["settings"]:
-            merged = collections.OrderedDict(old.get("results", {}))
-            merged.update(digest["results"])
-            digest["results"] = merged
-            digest["figures"] = sorted(set(old.get("figures", [])) | set(digest["figures"]))
-    with open(path, "w") as f:
-        json.dump(digest, f, indent=1)
+    write_digest(path, digest, only)
     print(f"\ndigest {os.path.relpath(path)}")
     print("runtimes: " + ", ".join(f"{k} {v:.1f} s" for k, v in times.items()) + f"; total {total:.1f} s")
     if c.checks:

@@ -36,7 +36,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from cli_runs import RunError, fmt, read_csv, read_json, ready_to_run, run, run_studies, save_figure  # noqa: E402
+from cli_runs import RunError, fmt, read_csv, read_json, ready_to_run, run, run_studies, save_figure, write_digest  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DPI = 110
@@ -638,16 +638,7 @@ def main(argv=None):
         results=c.digest, figures=[os.path.basename(f) for f in c.figures],
         runtime_s=dict(times, total=total), failures=failures)
     path = os.path.join(c.fig_dir, "results.json")
-    if only and os.path.isfile(path):  # a partial run updates the digest, it does not replace it
-        with open(path) as f:
-            old = json.load(f)
-        if old.get("settings") == digest["settings"]:
-            merged = collections.OrderedDict(old.get("results", {}))
-            merged.update(digest["results"])
-            digest["results"] = merged
-            digest["figures"] = sorted(set(old.get("figures", [])) | set(digest["figures"]))
-    with open(path, "w") as f:
-        json.dump(digest, f, indent=1)
+    write_digest(path, digest, only)
     print(f"\ndigest {os.path.relpath(os.path.join(c.fig_dir, 'results.json'))} ({c.name}):")
     w = max((len(k) for k in c.digest), default=10)
     for k, v in c.digest.items():

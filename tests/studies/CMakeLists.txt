@@ -17,3 +17,11 @@ add_test(NAME studies/smoke-grc-750kw
                  --out ${PROJECT_BINARY_DIR}/studies-smoke-grc-750kw/out
                  --figures ${PROJECT_BINARY_DIR}/studies-smoke-grc-750kw/figures)
 set_tests_properties(studies/smoke-grc-750kw PROPERTIES LABELS study TIMEOUT 600)
+
+# The drivetrain study (issue 11: HSS angle and speed with FE shafts, housing, gravity), reduced.
+add_test(NAME studies/smoke-drivetrain
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postprocess/drivetrain_study.py --smoke
+                 --hygear $<TARGET_FILE:hygear>
+                 --out ${PROJECT_BINARY_DIR}/studies-smoke-drivetrain/out
+                 --figures ${PROJECT_BINARY_DIR}/studies-smoke-drivetrain/figures)
+set_tests_properties(studies/smoke-drivetrain PROPERTIES LABELS study TIMEOUT 600)
