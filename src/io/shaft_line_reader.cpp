@@ -14,8 +14,8 @@ namespace {
 /// Positions closer than this are one node [m].
 constexpr double kSamePosition = 1e-9;
 
-const ShaftLineSpec* find_line(const CaseBuilder& b, const std::string& name) {
-  for (const ShaftLineSpec& s : b.lines)
+ShaftLineSpec* find_line(CaseBuilder& b, const std::string& name) {
+  for (ShaftLineSpec& s : b.lines)
     if (s.name == name) return &s;
   return nullptr;
 }
@@ -113,7 +113,7 @@ void read_shaft_line(YamlMap& m, CaseBuilder& b, const std::string& name) {
 
 void read_bearing_position(YamlMap& m, CaseBuilder& b, int bearing) {
   const std::string shaft = m.required_text("shaft");
-  const ShaftLineSpec* line = find_line(b, shaft);
+  ShaftLineSpec* line = find_line(b, shaft);
   if (!line) {
     std::string names;
     for (const ShaftLineSpec& s : b.lines) names += (names.empty() ? "" : ", ") + s.name;
@@ -126,7 +126,7 @@ void read_bearing_position(YamlMap& m, CaseBuilder& b, int bearing) {
   if (at < first - kSamePosition || at > last + kSamePosition)
     m.fail("at", "outside shaft '" + shaft + "' (" + std::to_string(first) + " to " +
                      std::to_string(last) + " m)");
-  const_cast<ShaftLineSpec*>(line)->bearings.push_back({at, bearing});
+  line->bearings.push_back({at, bearing});
 }
 
 void build_shaft_lines(CaseBuilder& b) {
