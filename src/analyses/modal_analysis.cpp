@@ -8,6 +8,11 @@
 
 namespace hygear {
 
+namespace {
+/// A mode whose strain energy is below this share of its elements' energy scale is rigid.
+constexpr double kRigidModeEnergy = 1e-9;
+}  // namespace
+
 ModalResult compute_modes(const GearSystem& system, const Configuration& config,
                           const ModalSettings& settings) {
   const Assembler& as = system.assembler();
@@ -42,14 +47,23 @@ ModalResult compute_modes(const GearSystem& system, const Configuration& config,
   r.strain_energy = Mat::Zero(static_cast<int>(els.size()), nmodes);
   r.ring_strain_energy = Vec::Zero(nmodes);
   for (const Element& e : els) r.element_names.push_back(e.name);
+  std::vector<double> energy(els.size());
   for (int m = 0; m < nmodes; ++m) {
     const Vec phi = r.modes.col(m);
     const double total = phi.dot(K * phi);
-    if (!(total > 0)) continue;
+    // A rigid-body mode strains nothing: its total is rounding, far below the energy its motion
+    // would put into the elements if they were strained (sum of |k_e| |phi_e|^2); its shares
+    // stay 0 rather than rounding over rounding.
+    double scale = 0;
     for (std::size_t e = 0; e < els.size(); ++e) {
       Vec pe(els[e].dofs.size());
       for (std::size_t i = 0; i < els[e].dofs.size(); ++i) pe(i) = phi(els[e].dofs[i]);
-      r.strain_energy(static_cast<int>(e), m) = pe.dot(els[e].k * pe) / total;
+      energy[e] = pe.dot(els[e].k * pe);
+      scale += els[e].k.norm() * pe.squaredNorm();
+    }
+    if (!(total > kRigidModeEnergy * scale)) continue;
+    for (std::size_t e = 0; e < els.size(); ++e) {
+      r.strain_energy(static_cast<int>(e), m) = energy[e] / total;
       if (els[e].kind == ElementKind::Ring)
         r.ring_strain_energy(m) += r.strain_energy(static_cast<int>(e), m);
     }
