@@ -9,8 +9,10 @@
 namespace hygear {
 
 namespace {
-/// A mode whose strain energy is below this share of its elements' energy scale is rigid.
-constexpr double kRigidModeEnergy = 1e-9;
+/// A mode whose strain energy is below this share of its elements' energy scale is rigid (a
+/// rigid-body mode measures below 1e-17 in the bundled cases; an elastic mode would need omega
+/// below 3e-7 of its stiffest element's own frequency).
+constexpr double kRigidModeEnergy = 1e-13;
 }  // namespace
 
 ModalResult compute_modes(const GearSystem& system, const Configuration& config,
