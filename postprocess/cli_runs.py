@@ -106,3 +106,12 @@ def write_digest(path, digest, partial):
             digest["figures"] = sorted(set(old.get("figures", [])) | set(digest["figures"]))
     with open(path, "w") as f:
         json.dump(digest, f, indent=1)
+
+
+def finish(problems, done_message):
+    """Exit code of a study script: 1 with the problems listed on stderr, else 0."""
+    if problems:
+        print("\nFAILED:\n  " + "\n  ".join(problems), file=sys.stderr)
+        return 1
+    print(done_message)
+    return 0

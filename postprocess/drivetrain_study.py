@@ -63,7 +63,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from cli_runs import RunError, fmt, read_csv, read_json, ready_to_run, run, run_studies, save_figure, write_digest  # noqa: E402
+from cli_runs import RunError, fmt, read_csv, read_json, ready_to_run, run, run_studies, save_figure, write_digest, finish  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DPI = 110
@@ -737,11 +737,7 @@ def main(argv=None):
         problems.append(f"only {len(c.figures)} of {len(FIGURES)} figures were written")
     if c.failed_points:
         problems.append(f"{c.failed_points} sweep points failed")
-    if problems:
-        print("\nFAILED:\n  " + "\n  ".join(problems), file=sys.stderr)
-        return 1
-    print(f"\nall {len(c.figures)} figures written")
-    return 0
+    return finish(problems, f"\nall {len(c.figures)} figures written")
 
 
 if __name__ == "__main__":

@@ -50,7 +50,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from cli_runs import RunError, fmt, quote, read_csv, read_json, ready_to_run, run, run_studies, save_figure  # noqa: E402
+from cli_runs import RunError, fmt, quote, read_csv, read_json, ready_to_run, run, run_studies, save_figure, finish  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DPI = 110
@@ -796,11 +796,8 @@ def main(argv=None):
                  if not math.isfinite(v)]
     if c.failed_points:
         problems.append(f"{c.failed_points} sweep points failed")
-    if problems:
-        print("\nFAILED:\n  " + "\n  ".join(problems), file=sys.stderr)
-        return 1
-    print(f"\nall {len(c.figures)} figures and results.json written to {os.path.relpath(c.fig_dir)}")
-    return 0
+    return finish(problems, f"\nall {len(c.figures)} figures and results.json written to "
+                            f"{os.path.relpath(c.fig_dir)}")
 
 
 def print_summary(c):

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "assembly/ring_beam.hpp"
+#include "assembly/timoshenko_beam.hpp"
 #include "core/text.hpp"
 
 namespace hygear {
@@ -39,11 +40,7 @@ std::string other_name(const Model& m, const Bearing& b, int bearing) {
 // Mass of an FE shaft line's beams [kg] (added masses are the node bodies').
 double line_mass(const Model& m, const ShaftLine& line) {
   double mass = 0;
-  for (int e : line.elements) {
-    const BeamSection& s = *m.shafts[e].beam;
-    const double ro = s.outer_diameter / 2, ri = s.inner_diameter / 2;
-    mass += s.density * kPi * (ro * ro - ri * ri) * s.length;
-  }
+  for (int e : line.elements) mass += beam_mass(*m.shafts[e].beam);
   return mass;
 }
 

@@ -54,9 +54,13 @@ Mat12 timoshenko_beam_stiffness(const BeamSection& s) {
   return k;
 }
 
+double beam_mass(const BeamSection& s) {
+  return s.density * section_props(s).area * s.length;
+}
+
 Mat12 lumped_beam_mass(const BeamSection& s) {
   const SectionProps p = section_props(s);
-  const double m = s.density * p.area * s.length / 2;  // per node
+  const double m = beam_mass(s) / 2;  // per node
   const double jp = s.density * p.polar * s.length / 2;
   const double jt = s.density * p.inertia * s.length / 2;
   Mat12 mm = Mat12::Zero();

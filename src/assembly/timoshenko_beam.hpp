@@ -13,6 +13,8 @@ namespace hygear {
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 
 Mat12 timoshenko_beam_stiffness(const BeamSection& section);
+/// The beam's mass rho A L [kg].
+double beam_mass(const BeamSection& section);
 /// Lumped mass: half the shaft's mass and inertias at each node.
 Mat12 lumped_beam_mass(const BeamSection& section);
 

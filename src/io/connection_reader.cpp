@@ -1,13 +1,11 @@
 // meshes (parallel gear pairs), bearings (to ground or between bodies) and shafts.
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 #include "core/types.hpp"
 #include "geometry/gear_pair.hpp"
 #include "io/case_builder.hpp"
 #include "io/input_checks.hpp"
-#include "io/input_file.hpp"
 
 namespace hygear::io {
 
@@ -225,11 +223,7 @@ void read_loads(YamlMap& root, CaseBuilder& b) {
       t.phase = deg2rad(m->number("phase_deg", 0, Sign::Any, "deg"));
       const std::string csv = m->text("csv", "");
       if (!csv.empty()) {
-        std::filesystem::path p(csv);
-        if (p.is_relative()) p = std::filesystem::path(b.model.source_file).parent_path() / p;
-        const std::string unreadable = unreadable_reason(p.string());
-        if (!unreadable.empty()) m->fail("csv", p.string() + ": " + unreadable);
-        t.csv_file = p.string();
+        t.csv_file = case_relative_file(*m, "csv", csv, b.model.source_file);
         check_torque_csv(*m, t.csv_file);
       }
     } else {

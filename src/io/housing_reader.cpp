@@ -1,14 +1,12 @@
 // The housing superelement (case key housing): Matrix Market M, K (C) and the interface map
 // (model/housing.hpp, doc/housing.md). Every defect is an input error naming the file and line.
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "io/case_builder.hpp"
 #include "io/input_checks.hpp"
-#include "io/input_file.hpp"
 
 namespace hygear::io {
 
@@ -17,12 +15,7 @@ namespace {
 std::string resolve(YamlMap& m, const std::string& key, const std::string& case_file,
                     bool required) {
   const std::string text = required ? m.required_text(key) : m.text(key, "");
-  if (text.empty()) return "";
-  std::filesystem::path p(text);
-  if (p.is_relative()) p = std::filesystem::path(case_file).parent_path() / p;
-  const std::string unreadable = unreadable_reason(p.string());
-  if (!unreadable.empty()) m.fail(key, p.string() + ": " + unreadable);
-  return p.string();
+  return text.empty() ? "" : case_relative_file(m, key, text, case_file);
 }
 
 // A square, symmetric "coordinate real general|symmetric" Matrix Market file.

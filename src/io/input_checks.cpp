@@ -1,5 +1,6 @@
 #include "io/input_checks.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -7,9 +8,19 @@
 #include "excitation/loads_in_time.hpp"
 #include "excitation/mesh_stiffness.hpp"
 #include "integrators/generalized_alpha.hpp"
+#include "io/input_file.hpp"
 #include "model/dof_map.hpp"
 
 namespace hygear::io {
+
+std::string case_relative_file(const YamlMap& map, const std::string& key, const std::string& text,
+                               const std::string& case_file) {
+  std::filesystem::path p(text);
+  if (p.is_relative()) p = std::filesystem::path(case_file).parent_path() / p;
+  const std::string unreadable = unreadable_reason(p.string());
+  if (!unreadable.empty()) map.fail(key, p.string() + ": " + unreadable);
+  return p.string();
+}
 
 void check_torque_csv(const YamlMap& input, const std::string& path) {
   try {

@@ -11,6 +11,11 @@
 
 namespace hygear::io {
 
+/// The file a case key names (path relative to the case file's folder unless absolute),
+/// failing on that key when it cannot be read as an input file.
+std::string case_relative_file(const YamlMap& map, const std::string& key, const std::string& text,
+                               const std::string& case_file);
+
 /// Reads the torque CSV at path as the transient will; an error names the CSV file, line and
 /// column, and the case key (input.csv) that named the file.
 void check_torque_csv(const YamlMap& input, const std::string& path);
