@@ -1,5 +1,8 @@
 #include "output/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -61,10 +64,31 @@ void AtomicFile::fail(const std::string& what) {
                     "); the file was not written");
 }
 
-void write_text_atomic(const std::string& path, const std::string& text) {
+void write_text_atomic(const std::string& path, std::string_view text) {
   AtomicFile f(path);
   f.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
   f.commit();
+}
+
+void write_series_step(const std::string& path, std::string_view bytes) {
+  errno = 0;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError("cannot create " + path + ": " + system_reason());
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  const std::string reason = system_reason();
+  const bool closed = ::close(fd) == 0;
+  if (done < bytes.size() || !closed) {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+    throw OutputError("cannot write " + path + " (" + (closed ? reason : system_reason()) +
+                      "); the file was not written");
+  }
 }
 
 }  // namespace hygear::output

@@ -5,6 +5,7 @@
 // either the complete file or none.
 #include <fstream>
 #include <string>
+#include <string_view>
 
 namespace hygear::output {
 
@@ -38,6 +39,13 @@ class AtomicFile {
 };
 
 /// Writes text to path through an AtomicFile.
-void write_text_atomic(const std::string& path, const std::string& text);
+void write_text_atomic(const std::string& path, std::string_view text);
+
+/// The one exception: a step of a series whose index (a .pvd collection) lists the step only
+/// after this returned. Written in place, without the .part + rename, which on ext4 costs as
+/// much as writing a 130 kB step (doc/performance.md, "VTK output"). A failed write removes the
+/// file and throws OutputError naming it; a killed process may leave the step it was writing
+/// half-written, but never listed.
+void write_series_step(const std::string& path, std::string_view bytes);
 
 }  // namespace hygear::output

@@ -62,12 +62,14 @@ std::vector<Eigen::Vector2d> body_outline(const BodyShape& s) {
 }
 
 std::vector<std::vector<long long>> extrusion_cells(long long n, long long first) {
-  std::vector<std::vector<long long>> cells(2 + static_cast<std::size_t>(n));
-  for (long long i = 0; i < n; ++i) {
-    cells[0].push_back(first + n - 1 - i);  // bottom, reversed: its normal points to -z
-    cells[1].push_back(first + n + i);
-    const long long j = (i + 1) % n;
-    cells[2 + i] = {first + i, first + j, first + n + j, first + n + i};
+  std::vector<std::vector<long long>> cells(3);
+  for (long long i = 0; i <= n; ++i) {
+    if (i < n) {
+      cells[0].push_back(first + n - 1 - i);  // bottom, reversed: its normal points to -z
+      cells[1].push_back(first + n + i);
+    }
+    cells[2].push_back(first + n + i % n);  // (t_i, b_i, t_i+1) is outward like (b_i, b_i+1, t_i+1)
+    cells[2].push_back(first + i % n);
   }
   return cells;
 }

@@ -17,8 +17,10 @@ std::vector<Eigen::Vector2d> body_outline(const BodyShape& s);
 
 /// Cells of an outline of n points extruded into a closed surface over points 0..n-1 (bottom
 /// face) and n..2n-1 (top face): the bottom polygon (clockwise seen from +z: outward), the top
-/// polygon, then n side quadrangles (b_i, b_i+1, t_i+1, t_i). Every edge is shared by exactly
-/// two of them. Point indices start at first.
+/// polygon, then the side as one triangle strip (t_0, b_0, t_1, b_1, ..., t_0, b_0: its first
+/// triangle outward, as VTK orients a strip's triangles alternately). Every edge of the
+/// triangulated side and the faces is shared by exactly two of them. Point indices start at
+/// first. (A strip rather than n quadrangles: the file of a step holds 3 cells a body, not n + 2.)
 std::vector<std::vector<long long>> extrusion_cells(long long n, long long first);
 
 }  // namespace hygear::output

@@ -1,13 +1,17 @@
 // VtkSeries: see vtk_series.hpp and doc/paraview.md. Decisions that callers may rely on:
-// - cells: vtkPolyData numbers lines before polygons: the M mesh lines, then the S shaft
-//   polylines, then per body its bottom face, top face and side quadrangles; the cell arrays
-//   kind / body_id / mesh_id / shaft_id / name say which is which;
+// - cells: vtkPolyData numbers lines, then polygons, then strips: the M mesh lines, the S shaft
+//   polylines, per body its bottom and top faces, then per body its side (one triangle strip);
+//   the cell arrays kind / body_id / mesh_id / shaft_id / face / name say which is which;
 // - points: 2 per mesh, one per shaft node, then per body its outline at z - b/2 and z + b/2;
 // - an internal gear's radii may come in either order: its tips are on the smaller circle;
 // - the constructor creates the folder and writes an empty (valid) .pvd at once;
 // - write() requires strictly increasing, finite times (a .pvd with repeated times confuses
 //   ParaView's time handling); states and forces are written as they are, NaN included;
-// - every step file goes through <name>.part + rename; nothing is fsync'ed.
+// - the bodies' file is serialised by VTK once and rewritten in place (vtk_file_image.hpp):
+//   Float32 points and vectors (7 significant digits: the CSV tables hold full precision),
+//   Float64 mesh forces and time;
+// - a step's .vtp is written in place (write_series_step: the .pvd lists it only afterwards),
+//   its rings' .vtu and its .vtm through <name>.part + rename; nothing is fsync'ed.
 #include "output/vtk_series.hpp"
 
 #include <cmath>
@@ -22,11 +26,13 @@
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSignedCharArray.h>
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -35,6 +41,7 @@
 #include "core/errors.hpp"
 #include "output/atomic_file.hpp"
 #include "output/pvd_collection.hpp"
+#include "output/vtk_file_image.hpp"
 #include "output/vtk_outline.hpp"
 
 namespace hygear::output {
@@ -57,9 +64,9 @@ vtkNew<vtkIntArray> int_array(const char* name) {
   return a;
 }
 
-/// The writers' settings, chosen by measurement (doc/performance.md, "VTK output"): raw binary
-/// appended data, LZ4-compressed (6x smaller than none and faster to write than it; zlib is 15x
-/// slower), serialised in memory (VTK's file mode writes in many small seeks and writes).
+/// The rings' writer settings, chosen by measurement (doc/performance.md, "VTK output"): raw
+/// binary appended data, LZ4-compressed (6x smaller than none and faster to write than it; zlib
+/// is 15x slower), serialised in memory (VTK's file mode writes in many small seeks and writes).
 void configure(vtkXMLWriter* w) {
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
@@ -88,16 +95,19 @@ struct VtkSeries::Impl {
   double scale = 1.0;
   std::vector<std::vector<Eigen::Vector2d>> outlines;  // per body, in the body frame
   std::vector<vtkIdType> body_first;                   // first point of each body
+  std::vector<std::array<vtkIdType, 3>> body_cells;    // per body: bottom, top, side
   vtkIdType shaft_first = 0;                           // first shaft point
   std::unique_ptr<PvdCollection> pvd;
   int steps = 0;
   double last_time = 0;
 
-  // The scene, built once: the changing arrays are rewritten in place every step.
-  vtkNew<vtkPolyData> pd;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkDoubleArray> disp, rot, vel, force, mesh_force, time_value;
-  vtkNew<vtkXMLPolyDataWriter> writer;
+  // The scene, built and serialised once; a step rewrites the changing arrays' bytes in the
+  // image from these buffers (per point: x, displacement; per cell: rotation, velocity, force,
+  // mesh force).
+  VtkFileImage image;
+  VtkFileImage::Span x_span, disp_span, rot_span, vel_span, force_span, mesh_force_span, time_span;
+  std::vector<float> x, disp, rot, vel, force;
+  std::vector<double> mesh_force;
 
   void build();
   void update(double time, const std::vector<BodyState>& st, const std::vector<MeshValues>& mv);
@@ -211,28 +221,33 @@ void VtkSeries::Impl::build() {
     body_first.push_back(n_pts);
     n_pts += 2 * static_cast<vtkIdType>(o.size());
   }
-  points->SetDataTypeToDouble();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
   points->SetNumberOfPoints(n_pts);
-  for (auto* a : {disp.Get(), rot.Get(), vel.Get(), force.Get()}) {
+  auto float3 = [](const char* name, vtkIdType n) {
+    vtkNew<vtkFloatArray> a;
+    a->SetName(name);
     a->SetNumberOfComponents(3);
-    a->SetNumberOfTuples(n_pts);
-  }
-  disp->SetName("displacement_m");
-  rot->SetName("rotation_rad");
-  vel->SetName("velocity_m_per_s");
-  force->SetName("force_N");
-  mesh_force->SetName("mesh_force_N");
+    a->SetNumberOfTuples(n);
+    a->Fill(0.0);
+    return a;
+  };
+  points->GetData()->Fill(0.0);
 
   // Cells and their constant arrays, in vtkPolyData's order: lines (meshes, shafts), polygons.
-  vtkNew<vtkCellArray> lines, polys;
-  auto kind = int_array("kind"), body_id = int_array("body_id"), mesh_id = int_array("mesh_id"),
-       shaft_id = int_array("shaft_id"), face = int_array("face");
+  vtkNew<vtkCellArray> lines, polys, strips;
+  for (vtkCellArray* c : {lines.Get(), polys.Get(), strips.Get()}) c->Use32BitStorage();
+  vtkNew<vtkSignedCharArray> kind, face;
+  kind->SetName("kind");
+  face->SetName("face");
+  auto body_id = int_array("body_id"), mesh_id = int_array("mesh_id"),
+       shaft_id = int_array("shaft_id");
   vtkNew<vtkStringArray> name;
   name->SetName("name");
   auto add_cell = [&](int k, int b, int m, int s, int f, const std::string& label) {
-    kind->InsertNextValue(k), body_id->InsertNextValue(b), mesh_id->InsertNextValue(m);
-    shaft_id->InsertNextValue(s), face->InsertNextValue(f), name->InsertNextValue(label);
-    mesh_force->InsertNextValue(0.0);
+    kind->InsertNextValue(static_cast<signed char>(k)), body_id->InsertNextValue(b);
+    mesh_id->InsertNextValue(m), shaft_id->InsertNextValue(s);
+    face->InsertNextValue(static_cast<signed char>(f)), name->InsertNextValue(label);
   };
   for (vtkIdType k = 0; k < nm; ++k) {
     const vtkIdType ids[2] = {2 * k, 2 * k + 1};
@@ -246,25 +261,42 @@ void VtkSeries::Impl::build() {
     lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
     add_cell(2, -1, -1, static_cast<int>(s), 0, shafts[s].name);
   }
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    const auto cells = extrusion_cells(static_cast<long long>(outlines[b].size()), body_first[b]);
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      const std::vector<vtkIdType> ids(cells[c].begin(), cells[c].end());
-      polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-      add_cell(0, static_cast<int>(b), -1, -1, c == 0 ? -1 : c == 1 ? 1 : 0, bodies[b].name);
-    }
-  }
+  // Per body: its two faces among the polygons, its side among the strips.
+  std::vector<std::vector<std::vector<long long>>> extruded;
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    extruded.push_back(extrusion_cells(static_cast<long long>(outlines[b].size()), body_first[b]));
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      for (std::size_t c = pass == 0 ? 0 : 2; c < (pass == 0 ? 2u : 3u); ++c) {
+        const std::vector<vtkIdType> ids(extruded[b][c].begin(), extruded[b][c].end());
+        (pass == 0 ? polys : strips)
+            ->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+        add_cell(0, static_cast<int>(b), -1, -1, c == 0 ? -1 : c == 1 ? 1 : 0, bodies[b].name);
+      }
+  const vtkIdType n_lines = nm + static_cast<vtkIdType>(shafts.size());
+  const vtkIdType n_bodies = static_cast<vtkIdType>(bodies.size());
+  const vtkIdType n_cells = n_lines + 3 * n_bodies;
+  for (vtkIdType b = 0; b < n_bodies; ++b)
+    body_cells.push_back({n_lines + 2 * b, n_lines + 2 * b + 1, n_lines + 2 * n_bodies + b});
+  vtkNew<vtkPolyData> pd;
   pd->SetPoints(points);
   pd->SetLines(lines);
   pd->SetPolys(polys);
+  pd->SetStrips(strips);
+  vtkNew<vtkDoubleArray> mforce;
+  mforce->SetName("mesh_force_N");
+  mforce->SetNumberOfTuples(n_cells);
+  mforce->Fill(0.0);
+  auto rot_a = float3("rotation_rad", n_cells), vel_a = float3("velocity_m_per_s", n_cells),
+       force_a = float3("force_N", n_cells);
   for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
-           kind, body_id, mesh_id, shaft_id, face, name, mesh_force})
+           kind, body_id, mesh_id, shaft_id, face, name, mforce, rot_a, vel_a, force_a})
     pd->GetCellData()->AddArray(a);
-  for (vtkDataArray* a : {disp.Get(), rot.Get(), vel.Get(), force.Get()})
-    pd->GetPointData()->AddArray(a);
+  pd->GetPointData()->AddArray(float3("displacement_m", n_pts));
 
+  vtkNew<vtkDoubleArray> time_value;
   time_value->SetName("TimeValue");  // VTK's name for a data set's time [s]
-  time_value->SetNumberOfTuples(1);
+  time_value->InsertNextValue(0.0);
   vtkNew<vtkDoubleArray> sc;
   sc->SetName("displacement_scale");
   sc->InsertNextValue(scale);
@@ -285,20 +317,32 @@ void VtkSeries::Impl::build() {
        std::initializer_list<vtkAbstractArray*>{time_value, sc, bnames, mnames, snames, fw})
     fd->AddArray(a);
 
+  vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(pd);
-  configure(writer);
+  vtk_image_settings(writer);
+  image = VtkFileImage(writer);
+  const std::size_t p3 = 3 * static_cast<std::size_t>(n_pts),
+                    c3 = 3 * static_cast<std::size_t>(n_cells);
+  x.assign(p3, 0.f), disp.assign(p3, 0.f);
+  rot.assign(c3, 0.f), vel.assign(c3, 0.f), force.assign(c3, 0.f);
+  mesh_force.assign(static_cast<std::size_t>(n_cells), 0.0);
+  x_span = image.span("Points", "Float32", p3 * sizeof(float));
+  disp_span = image.span("displacement_m", "Float32", p3 * sizeof(float));
+  rot_span = image.span("rotation_rad", "Float32", c3 * sizeof(float));
+  vel_span = image.span("velocity_m_per_s", "Float32", c3 * sizeof(float));
+  force_span = image.span("force_N", "Float32", c3 * sizeof(float));
+  mesh_force_span = image.span("mesh_force_N", "Float64", mesh_force.size() * sizeof(double));
+  time_span = image.span("TimeValue", "Float64", sizeof(double));
 }
 
 void VtkSeries::Impl::update(double time, const std::vector<BodyState>& st,
                              const std::vector<MeshValues>& mv) {
-  double* x = static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0);
-  double *d = disp->GetPointer(0), *r = rot->GetPointer(0), *v = vel->GetPointer(0),
-         *f = force->GetPointer(0);
+  auto put3 = [](std::vector<float>& to, std::size_t i, const Vec3& v) {
+    for (int k = 0; k < 3; ++k) to[3 * i + k] = static_cast<float>(v[k]);
+  };
   auto put = [&](vtkIdType p, const Vec3& at, const BodyState& s) {
-    for (int i = 0; i < 3; ++i) {
-      x[3 * p + i] = at[i], d[3 * p + i] = s.displacement[i], r[3 * p + i] = s.rotation[i];
-      v[3 * p + i] = s.velocity[i], f[3 * p + i] = s.force[i];
-    }
+    put3(x, static_cast<std::size_t>(p), at);
+    put3(disp, static_cast<std::size_t>(p), s.displacement);
   };
   auto nominal = [&](std::size_t b) -> Vec3 { return bodies[b].centre + st[b].centre_offset; };
   auto placed = [&](std::size_t b) -> Vec3 { return nominal(b) + scale * st[b].displacement; };
@@ -317,7 +361,7 @@ void VtkSeries::Impl::update(double time, const std::vector<BodyState>& st,
     const Vec3 half = 0.5 * len * mv[k].normal;
     put(2 * k, Vec3(pitch - half), st[l.body_a]);  // a's side: n points from a into b
     put(2 * k + 1, Vec3(pitch + half), st[l.body_b]);
-    mesh_force->SetValue(static_cast<vtkIdType>(k), mv[k].force);
+    mesh_force[k] = mv[k].force;
   }
   vtkIdType p = shaft_first;
   for (const ShaftPath& s : shafts)
@@ -333,13 +377,15 @@ void VtkSeries::Impl::update(double time, const std::vector<BodyState>& st,
       put(body_first[b] + i, Vec3(c + q - half * Vec3::UnitZ()), st[b]);
       put(body_first[b] + n + i, Vec3(c + q + half * Vec3::UnitZ()), st[b]);
     }
+    for (const vtkIdType cell : body_cells[b]) {
+      const auto i = static_cast<std::size_t>(cell);
+      put3(rot, i, st[b].rotation), put3(vel, i, st[b].velocity), put3(force, i, st[b].force);
+    }
   }
-  time_value->SetValue(0, time);
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{points->GetData(), disp, rot, vel,
-                                                              force, mesh_force, time_value})
-    a->Modified();
-  points->Modified();
-  pd->Modified();
+  image.set(x_span, x.data()), image.set(disp_span, disp.data());
+  image.set(rot_span, rot.data()), image.set(vel_span, vel.data());
+  image.set(force_span, force.data()), image.set(mesh_force_span, mesh_force.data());
+  image.set(time_span, &time);
 }
 
 vtkNew<vtkUnstructuredGrid> VtkSeries::Impl::build_ring(double time, const RingShape& shape,
@@ -416,7 +462,7 @@ void VtkSeries::write(double time, const std::vector<BodyState>& bodies,
   std::snprintf(num, sizeof num, "_%06d", m.steps);
   const std::string stem = m.basename + num;
   const std::string body_file = stem + ".vtp";
-  write_file(m.writer, m.dir / body_file);
+  write_series_step((m.dir / body_file).string(), m.image.text());
   std::string file = body_file;
   if (!m.rings.empty()) {  // the step's .vtm: bodies and every ring, written last
     std::string vtm =

@@ -105,8 +105,9 @@ class VtkSeries {
   VtkSeries(const VtkSeries&) = delete;
   VtkSeries& operator=(const VtkSeries&) = delete;
 
-  /// Writes one time step [s], one MeshValues per mesh. Throws std::runtime_error on I/O
-  /// failure (the step is then not listed).
+  /// Writes one time step [s], one MeshValues per mesh: fills the changing arrays of the file
+  /// image (vtk_file_image.hpp) and writes it. Throws std::runtime_error on I/O failure (the
+  /// step is then not listed).
   void write(double time, const std::vector<BodyState>& bodies,
              const std::vector<MeshValues>& meshes, const std::vector<RingState>& rings = {});
   int steps_written() const;

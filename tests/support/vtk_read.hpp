@@ -1,7 +1,9 @@
 #pragma once
-// Reading back what the VTK writer wrote, for the output tests: a point, a cell's point ids.
+// Reading back what the VTK writer wrote, for the output tests: a point, a cell's point ids,
+// the polygons a cell draws.
 #include <vector>
 
+#include <vtkCellType.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -22,6 +24,18 @@ inline std::vector<vtkIdType> cell_points(vtkPolyData* pd, vtkIdType cell) {
   std::vector<vtkIdType> out;
   for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i) out.push_back(ids->GetId(i));
   return out;
+}
+
+/// A cell as the polygons it draws: a triangle strip as its triangles (VTK orients them
+/// alternately, so that all face the way the first does), any other cell as itself.
+inline std::vector<std::vector<vtkIdType>> cell_faces(vtkPolyData* pd, vtkIdType cell) {
+  const std::vector<vtkIdType> ids = cell_points(pd, cell);
+  if (pd->GetCellType(cell) != VTK_TRIANGLE_STRIP) return {ids};
+  std::vector<std::vector<vtkIdType>> tris;
+  for (std::size_t k = 0; k + 2 < ids.size(); ++k)
+    tris.push_back(k % 2 == 0 ? std::vector<vtkIdType>{ids[k], ids[k + 1], ids[k + 2]}
+                              : std::vector<vtkIdType>{ids[k + 1], ids[k], ids[k + 2]});
+  return tris;
 }
 
 }  // namespace hygear::test

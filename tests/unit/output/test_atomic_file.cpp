@@ -122,3 +122,27 @@ TEST_CASE("clearing a result folder removes HyGear's own files only", "[output][
   for (const auto& n : theirs) CHECK(fs::exists(dir / n));
   CHECK(fs::exists(dir / "vtk/readme.md"));
 }
+
+TEST_CASE("a series step is written in place; a failed one is removed", "[output][atomic]") {
+  REQUIRE(fs::exists("/dev/full"));
+  TempDir dir;
+  const std::string step = dir / "s_000000.vtp";
+  write_text_atomic(step, std::string(5000, 'o'));  // a longer file of an earlier run
+  const std::string bytes("raw\0bytes\n", 10);
+  write_series_step(step, bytes);
+  CHECK(hygear_cli_test::read_text(step) == bytes);  // truncated, NULs kept
+  CHECK_FALSE(fs::exists(step + ".part"));
+
+  const std::string full = dir / "s_000001.vtp";
+  fs::create_symlink("/dev/full", full);  // every write fails with ENOSPC
+  try {
+    write_series_step(full, std::string(200000, 'x'));
+    FAIL("no OutputError");
+  } catch (const OutputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains(full));
+    CHECK_THAT(e.what(), Catch::Contains("No space left"));
+  }
+  CHECK_FALSE(fs::exists(fs::symlink_status(full)));
+  CHECK_THROWS_WITH(write_series_step(dir / "missing/s.vtp", "x"),
+                    Catch::Contains("missing/s.vtp"));
+}

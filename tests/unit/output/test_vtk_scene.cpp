@@ -41,6 +41,7 @@
 namespace fs = std::filesystem;
 using hygear::Vec3;
 using namespace hygear::output;
+using hygear::test::cell_faces;
 using hygear::test::cell_points;
 using hygear::test::point;
 using hygear::test::TempFolder;
@@ -147,22 +148,22 @@ TEST_CASE("VtkSeries scene: every body a closed surface at z = axial position +-
     CHECK(width > 0);  // the wheel and the node: the default thickness
     CHECK(width == (shapes[b].face_width > 0 ? shapes[b].face_width
                                              : kDefaultThickness * shapes[b].outer_radius));
-    // Directed edges of the body's polygons: each once, and its reverse once (closed and
-    // consistently oriented: every edge shared by exactly two polygons).
+    // Directed edges of the body's polygons (its side strip as triangles): each once, and its
+    // reverse once (closed and consistently oriented: every edge shared by exactly two).
     std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
     const double z = shapes[b].centre.z() + scale * st[b].displacement.z();
     int polygons = 0;
     for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c) {
       if (value(pd, "kind", c) != 0 || value(pd, "body_id", c) != static_cast<double>(b)) continue;
       ++polygons;
-      const auto ids = cell_points(pd, c);
-      for (std::size_t i = 0; i < ids.size(); ++i) {
-        ++edges[{ids[i], ids[(i + 1) % ids.size()]}];
-        const double dz = point(pd, ids[i]).z() - z;
-        CHECK(std::abs(std::abs(dz) - 0.5 * width) < 1e-12);
-      }
+      for (const auto& ids : cell_faces(pd, c))
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+          ++edges[{ids[i], ids[(i + 1) % ids.size()]}];
+          const double dz = point(pd, ids[i]).z() - z;
+          CHECK(std::abs(std::abs(dz) - 0.5 * width) < 1e-7);  // Float32 points
+        }
     }
-    CHECK(polygons > 2);
+    CHECK(polygons == 3);  // bottom, top, side
     bool closed = true;
     for (const auto& [e, count] : edges)
       closed &=
@@ -177,7 +178,7 @@ TEST_CASE("VtkSeries scene: every body a closed surface at z = axial position +-
   REQUIRE(ids.size() == 2);
   for (int j = 0; j < 2; ++j) {
     const int b = j == 0 ? 0 : 3;
-    CHECK((point(pd, ids[j]) - (shapes[b].centre + scale * st[b].displacement)).norm() < 1e-12);
+    CHECK((point(pd, ids[j]) - (shapes[b].centre + scale * st[b].displacement)).norm() < 1e-6);
   }
 }
 
@@ -200,16 +201,16 @@ TEST_CASE("VtkSeries scene: a mesh is a segment of its line of action through th
     REQUIRE(ids.size() == 2);
     const Vec3 p0 = point(pd, ids[0]), p1 = point(pd, ids[1]);
     // Along the mesh normal, from a's side into b ...
-    CHECK((p1 - p0).normalized().dot(mv[k].normal) == Approx(1).epsilon(1e-12));
+    CHECK((p1 - p0).normalized().dot(mv[k].normal) == Approx(1).epsilon(1e-6));  // Float32
     const double length = links[k].length > 0 ? links[k].length : 0.25 * 0.205;
-    CHECK((p1 - p0).norm() == Approx(length).epsilon(1e-12));
+    CHECK((p1 - p0).norm() == Approx(length).epsilon(1e-5));
     // ... centred on the pitch point: a's placed centre + r_a towards b, in a's mid plane.
     const int a = links[k].body_a, b = links[k].body_b;
     const Vec3 ca = shapes[a].centre + scale * st[a].displacement;
     Vec3 e = shapes[b].centre - shapes[a].centre;
     e.z() = 0;
     const Vec3 pitch = ca + links[k].pitch_radius_a * e.normalized();
-    CHECK((0.5 * (p0 + p1) - pitch).norm() < 1e-12);
+    CHECK((0.5 * (p0 + p1) - pitch).norm() < 1e-6);
   }
 }
 

@@ -224,16 +224,18 @@ TEST_CASE("VtkSeries writes readable PolyData steps and a valid collection", "[o
     const auto mv = forces(step);
     char name[32];
     std::snprintf(name, sizeof name, "case_%06d.vtp", step);
-    // LZ4-compressed raw binary appended data, as chosen (doc/performance.md, "VTK output").
+    // Uncompressed raw binary appended data, serialised once and rewritten in place, without
+    // the first step's value ranges (doc/performance.md, "VTK output").
     const std::string raw = read_text(dir / name);
-    CHECK(raw.find("compressor=\"vtkLZ4DataCompressor\"") != std::string::npos);
+    CHECK(raw.find("compressor=") == std::string::npos);
+    CHECK(raw.find("RangeMin") == std::string::npos);
     CHECK(raw.find("<AppendedData encoding=\"raw\">") != std::string::npos);
 
     auto pd = read_vtp(dir / name);
-    // 2 meshes, then per body 2 faces + a side quadrangle per outline point (80, 303, 48).
-    const vtkIdType body_cells = (80 + 2) + (303 + 2) + (48 + 2);
-    REQUIRE(pd->GetNumberOfCells() == 2 + body_cells);
-    CHECK(pd->GetNumberOfPolys() == body_cells);
+    // 2 meshes, then per body 2 faces (polygons), then per body its side (a triangle strip).
+    REQUIRE(pd->GetNumberOfCells() == 2 + 3 * 3);
+    CHECK(pd->GetNumberOfPolys() == 2 * 3);
+    CHECK(pd->GetNumberOfStrips() == 3);
     CHECK(pd->GetNumberOfLines() == 2);
 
     vtkCellData* cd = pd->GetCellData();
@@ -246,11 +248,11 @@ TEST_CASE("VtkSeries writes readable PolyData steps and a valid collection", "[o
     auto* cell_name = vtkStringArray::SafeDownCast(cd->GetAbstractArray("name"));
     REQUIRE(cell_name != nullptr);
     REQUIRE(cell_name->GetNumberOfValues() == pd->GetNumberOfCells());
+    vtkDataArray* rot = array(cd, "rotation_rad", 3);  // a body's, on its cells
+    vtkDataArray* vel = array(cd, "velocity_m_per_s", 3);
+    vtkDataArray* frc = array(cd, "force_N", 3);
     vtkPointData* ptd = pd->GetPointData();
     vtkDataArray* disp = array(ptd, "displacement_m", 3);
-    vtkDataArray* rot = array(ptd, "rotation_rad", 3);
-    vtkDataArray* vel = array(ptd, "velocity_m_per_s", 3);
-    vtkDataArray* frc = array(ptd, "force_N", 3);
     REQUIRE(disp->GetNumberOfTuples() == pd->GetNumberOfPoints());
 
     vtkFieldData* fd = pd->GetFieldData();
@@ -273,11 +275,17 @@ TEST_CASE("VtkSeries writes readable PolyData steps and a valid collection", "[o
     auto placed = [&](int b) {
       return Vec3(shapes[b].centre + st[b].centre_offset + scale * st[b].displacement);
     };
+    // Float32 vectors: the values to 7 significant digits.
+    auto same = [](const Vec3& written, const Vec3& v) {
+      return (written - v).norm() <= 1e-7 * v.norm();
+    };
     auto check_point_fields = [&](vtkIdType p, int b) {
-      CHECK((tuple3(disp, p) - st[b].displacement).norm() == 0);
-      CHECK((tuple3(rot, p) - st[b].rotation).norm() == 0);
-      CHECK((tuple3(vel, p) - st[b].velocity).norm() == 0);
-      CHECK((tuple3(frc, p) - st[b].force).norm() == 0);
+      CHECK(same(tuple3(disp, p), st[b].displacement));
+    };
+    auto check_cell_fields = [&](vtkIdType c, int b) {
+      CHECK(same(tuple3(rot, c), st[b].rotation));
+      CHECK(same(tuple3(vel, c), st[b].velocity));
+      CHECK(same(tuple3(frc, c), st[b].force));
     };
 
     int faces_seen = 0, meshes_seen = 0;
@@ -296,19 +304,23 @@ TEST_CASE("VtkSeries writes readable PolyData steps and a valid collection", "[o
         REQUIRE(ids.size() == 2);
         check_point_fields(ids[0], meshes[k].body_a);
         check_point_fields(ids[1], meshes[k].body_b);
+        CHECK(tuple3(frc, c).norm() == 0);  // body fields are 0 on meshes
         continue;
       }
       CHECK(kind->GetTuple1(c) == 0);
-      CHECK((pd->GetCellType(c) == VTK_POLYGON || pd->GetCellType(c) == VTK_QUAD));
+      CHECK((pd->GetCellType(c) == VTK_POLYGON || pd->GetCellType(c) == VTK_TRIANGLE_STRIP));
       CHECK(mesh_id->GetTuple1(c) == -1);
       CHECK(mforce->GetTuple1(c) == 0);
       const int b = static_cast<int>(body_id->GetTuple1(c));
       REQUIRE((b >= 0 && b < 3));
       CHECK(cell_name->GetValue(c) == shapes[b].name);
       for (vtkIdType p : ids) check_point_fields(p, b);
+      check_cell_fields(c, b);
       const int side = static_cast<int>(face->GetTuple1(c));
-      if (side == 0) {
-        CHECK(ids.size() == 4);
+      if (side == 0) {  // the side: a strip round the outline and back to its start
+        CHECK(pd->GetCellType(c) == VTK_TRIANGLE_STRIP);
+        CHECK(ids.size() == 2 * static_cast<std::size_t>(b == 0 ? 80 : b == 1 ? 303 : 48) + 2);
+        CHECK(ids[0] == ids[ids.size() - 2]);
         continue;
       }
       ++faces_seen;
@@ -316,7 +328,7 @@ TEST_CASE("VtkSeries writes readable PolyData steps and a valid collection", "[o
       const double angle = st[b].nominal_angle + scale * st[b].rotation.z();
       auto radius = [&](vtkIdType p) {
         const Vec3 d = point(pd, p) - centre;
-        CHECK(d.z() == Approx(0.5 * side * shapes[b].face_width).margin(1e-15));  // z +- b/2
+        CHECK(d.z() == Approx(0.5 * side * shapes[b].face_width).margin(1e-7));  // z +- b/2
         return std::hypot(d.x(), d.y());
       };
       auto polar_angle = [&](vtkIdType p) {
@@ -333,19 +345,19 @@ TEST_CASE("VtkSeries writes readable PolyData steps and a valid collection", "[o
       }
       if (b == 2) {  // disc: every point at the radius from the displaced centre
         CHECK(ids.size() == 48);
-        for (vtkIdType p : ids) CHECK(radius(p) == Approx(0.12).epsilon(1e-12));
-        CHECK(polar_angle(ids[0]) == Approx(0).margin(1e-12));  // turned with the body
+        for (vtkIdType p : ids) CHECK(radius(p) == Approx(0.12).epsilon(1e-6));
+        CHECK(polar_angle(ids[0]) == Approx(0).margin(1e-6));  // turned with the body
         CHECK(shoelace == Approx(0.5 * 48 * 0.12 * 0.12 * std::sin(2 * kPi / 48)));
       } else if (b == 0) {  // 20 teeth: root, tip, tip, root per tooth
         REQUIRE(ids.size() == 80);
         for (std::size_t i = 0; i < ids.size(); ++i) {
           const bool tip = (i % 4 == 1 || i % 4 == 2);
-          CHECK(radius(ids[i]) == Approx(tip ? 0.05 : 0.045).epsilon(1e-12));
+          CHECK(radius(ids[i]) == Approx(tip ? 0.05 : 0.045).epsilon(1e-6));
         }
         // Tooth 0 is centred on the body's x axis, turned by nominal + scaled elastic angle.
         const double pitch = 2 * kPi / 20;
-        CHECK(polar_angle(ids[1]) == Approx(-0.15 * pitch).margin(1e-12));
-        CHECK(polar_angle(ids[2]) == Approx(0.15 * pitch).margin(1e-12));
+        CHECK(polar_angle(ids[1]) == Approx(-0.15 * pitch).margin(1e-6));
+        CHECK(polar_angle(ids[2]) == Approx(0.15 * pitch).margin(1e-6));
         CHECK(shoelace < kPi * 0.05 * 0.05);
         CHECK(shoelace > kPi * 0.045 * 0.045);
       } else {  // internal ring: tooth tips inwards, roots outside, plus an outer rim
@@ -353,9 +365,9 @@ TEST_CASE("VtkSeries writes readable PolyData steps and a valid collection", "[o
         double r_rim = 0;
         for (vtkIdType p : ids) {
           const double r = radius(p);
-          if (std::abs(r - 0.15) < 1e-12) {
+          if (std::abs(r - 0.15) < 1e-6) {
             ++tips;
-          } else if (std::abs(r - 0.158) < 1e-12) {
+          } else if (std::abs(r - 0.158) < 1e-6) {
             ++roots;
           } else if (r > 0.158) {
             r_rim = r;
@@ -441,10 +453,10 @@ TEST_CASE("VtkSeries: scale 0 draws the nominal geometry, fields stay true", "[o
     const int b = static_cast<int>(body_id->GetTuple1(c));
     const Vec3 centre = shapes[b].centre + st[b].centre_offset;  // offset is not scaled
     for (vtkIdType p : cell_points(pd, c)) {
-      CHECK((tuple3(disp, p) - st[b].displacement).norm() == 0);
+      CHECK((tuple3(disp, p) - st[b].displacement).norm() <= 1e-7 * st[b].displacement.norm());
       const Vec3 d = point(pd, p) - centre;
-      if (b == 2) CHECK(std::hypot(d.x(), d.y()) == Approx(0.12).epsilon(1e-12));
-      if (b == 1) CHECK(std::hypot(d.x(), d.y()) >= 0.15 - 1e-12);  // tips still inwards
+      if (b == 2) CHECK(std::hypot(d.x(), d.y()) == Approx(0.12).epsilon(1e-6));
+      if (b == 1) CHECK(std::hypot(d.x(), d.y()) >= 0.15 - 1e-6);  // tips still inwards
     }
   }
 }
@@ -468,7 +480,7 @@ TEST_CASE("VtkSeries: an interrupted series leaves a valid collection", "[output
   REQUIRE(entries.size() == 2);
   CHECK(entries[1].timestep == 0.2);
   for (const auto& e : entries)
-    CHECK(read_vtp(dir / e.file)->GetNumberOfCells() == 2 + 82 + 305 + 50);
+    CHECK(read_vtp(dir / e.file)->GetNumberOfCells() == 2 + 3 * 3);  // meshes, 3 per body
 }
 
 TEST_CASE("VtkSeries rejects invalid inputs", "[output][vtk]") {
