@@ -26,21 +26,45 @@ bool equally_spaced(std::vector<double> angles) {
   return true;
 }
 
+// The residue class the l-th harmonic of a stage's phased planet meshes excites (Parker 2000),
+// -1 without a phasing rule (fewer than 3 planets, no sun teeth, unequal spacing).
+int stage_residue(const Model& model, const PlanetaryStage& st, int l) {
+  const int n = static_cast<int>(st.planets.size());
+  const int zs = model.bodies[st.sun].teeth;
+  if (n < 3 || zs <= 0 || !equally_spaced(st.planet_angles)) return -1;
+  return phasing_residue(l, zs, n);
+}
+
 // Parker (2000): the l-th harmonic of a stage's phased planet meshes excites only rotational
 // modes when l z_s = 0 (mod N), only translational modes when l z_s = +-1 (mod N), and only
 // planet modes otherwise (equally spaced planets; the FE ring's and parallel stages' coupling
 // makes modes "other", which any harmonic may excite).
-std::vector<std::string> phasing_rule(const Model& model, const PlanetaryStage& st, int l) {
-  const int n = static_cast<int>(st.planets.size());
-  const int zs = model.bodies[st.sun].teeth;
-  if (n < 3 || zs <= 0 || !equally_spaced(st.planet_angles)) return {};
-  const int k = (l * zs) % n;
-  if (k == 0) return {"rotational", "other", "ring"};
-  if (k == 1 || k == n - 1) return {"translational", "other", "ring"};
+std::vector<std::string> phasing_rule(int residue) {
+  if (residue < 0) return {};
+  if (residue == 0) return {"rotational", "other", "ring"};
+  if (residue == 1) return {"translational", "other", "ring"};
   return {"planet", "other", "ring"};
 }
 
 }  // namespace
+
+int folded_residue(long n, int planets) {
+  const long r = ((n % planets) + planets) % planets;
+  return static_cast<int>(std::min(r, planets - r));
+}
+
+int phasing_residue(int harmonic, int teeth, int planets) {
+  return folded_residue(static_cast<long>(harmonic) * teeth, planets);
+}
+
+std::vector<int> type_residues(const std::string& mode_type, int planets) {
+  if (mode_type == "rotational") return {0};
+  if (mode_type == "translational") return {1};
+  std::vector<int> out;
+  if (mode_type == "planet")
+    for (int r = 2; r <= planets / 2; ++r) out.push_back(r);
+  return out;
+}
 
 std::string ExcitationOrder::label() const {
   return name + (kind == "mesh" ? " mesh x" : " rotation x") + std::to_string(harmonic);
@@ -92,7 +116,9 @@ std::vector<ExcitationOrder> excitation_orders(const GearSystem& system, int mes
       o.harmonic = l;
       o.hz_per_rpm = g.hz_per_rpm;
       o.sources = g.sources;
-      if (g.stage >= 0) o.excitable_types = phasing_rule(model, model.stages[g.stage], l);
+      o.stage = g.stage;
+      if (g.stage >= 0) o.residue = stage_residue(model, model.stages[g.stage], l);
+      o.excitable_types = phasing_rule(o.residue);
       out.push_back(o);
     }
 

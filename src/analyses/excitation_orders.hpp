@@ -22,12 +22,33 @@ struct ExcitationOrder {
   /// 2000, J. Sound Vib. 236:561): l z_s = 0 (mod N) rotational, = +-1 translational, else
   /// planet modes. Empty: no such rule (parallel meshes, rotations, unequal spacing).
   std::vector<std::string> excitable_types;
+  int stage = -1;  ///< the planetary stage of planet meshes, -1 for others
+  /// The phase-residue class r in 0..N/2 of the nodal diameters n this planet-mesh harmonic
+  /// excites, n = +-r (mod N) (phasing_residue); -1 where no phasing rule applies.
+  int residue = -1;
 
   double frequency_hz(double input_rpm) const { return harmonic * hz_per_rpm * input_rpm; }
   std::string label() const;  ///< "h1-h2 mesh x2", "carrier rotation x1"
   /// False when the phasing rule above rules out a mode of this type.
   bool can_excite(const std::string& mode_type) const;
 };
+
+/// The folded residue of n modulo N: the r in 0..N/2 with n = +-r (mod N). Nodal diameters
+/// (circumferential harmonics) n and n' belong to one class of an N-fold cyclic structure when
+/// their residues agree.
+int folded_residue(long n, int planets);
+
+/// Planet phasing (Parker 2000, J. Sound Vib. 236:561; for an elastic ring Parker & Wu 2010,
+/// J. Sound Vib. 329:2265): the l-th harmonic of N equally spaced planets' meshes, the phased
+/// gear having z teeth, excites the nodal diameters n with l z +- n = 0 (mod N), i.e. the
+/// residue class folded_residue(l z, N). z = z_s or z_r gives the same class, because the
+/// assembly condition makes z_s + z_r a multiple of N (doc/campbell.md, "Interference diagram").
+int phasing_residue(int harmonic, int teeth, int planets);
+
+/// The residue classes of a mode type of the isolated-planetary classification (Lin & Parker
+/// 1999; Parker 2000): rotational {0}, translational {1}, planet {2..N/2}; empty for ring,
+/// other and anything else (no class implied by the type).
+std::vector<int> type_residues(const std::string& mode_type, int planets);
 
 /// Mesh orders with harmonics 1..mesh_harmonics, then the rotations (1x). Empty without
 /// kinematics (no input body, or a train that does not move as one mechanism).

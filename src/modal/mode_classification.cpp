@@ -1,5 +1,6 @@
 #include "modal/mode_classification.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -29,9 +30,16 @@ bool planets_alike(const Model& model, const DofMap& dofs, const Mat& modes, int
 // Kinetic-energy-weighted parts of a mode (weights: the mass matrix diagonal).
 struct Energies {
   double total = 0, outside = 0, central = 0, translation = 0, rotation = 0, lumped = 0;
+  std::vector<double> harmonics;  ///< the FE rings' in-plane energy by circumferential |n|
   void add(const Energies& o) {
     total += o.total, outside += o.outside, central += o.central;
     translation += o.translation, rotation += o.rotation, lumped += o.lumped;
+    for (std::size_t n = 0; n < o.harmonics.size(); ++n)
+      add_harmonic(static_cast<int>(n), o.harmonics[n]);
+  }
+  void add_harmonic(int n, double energy) {
+    if (harmonics.size() <= static_cast<std::size_t>(n)) harmonics.resize(n + 1, 0.0);
+    harmonics[n] += energy;
   }
 };
 
@@ -72,6 +80,8 @@ void add_solid_ring(const FlexibleRing& ring, int first, int planets, const Vec&
   e.translation += mass * mean.squaredNorm();
   if (planets == 1) e.rotation += mass * mean.squaredNorm();  // (every n is 0 mod 1)
   e.rotation += inertia * omega * omega;
+  e.add_harmonic(1, mass * mean.squaredNorm());
+  e.add_harmonic(0, inertia * omega * omega);
   std::vector<double> theta(count), xr(count), xt(count);
   for (int j = 0; j < count; ++j) {
     theta[j] = std::atan2(x[j].y(), x[j].x());
@@ -97,6 +107,7 @@ void add_solid_ring(const FlexibleRing& ring, int first, int planets, const Vec&
     const int c = ((n % planets) + planets) % planets;
     if (c == 0) e.rotation += energy;
     if (c == 1 % planets || c == planets - 1) e.translation += energy;
+    e.add_harmonic(k, energy);
   }
 }
 
@@ -127,6 +138,7 @@ void add_ring(const Model& model, const DofMap& dofs, int r, const Vec& phi, con
       e.total += energy, e.central += energy;
       if (c == 0) e.rotation += energy;
       if (c == 1 % planets || c == planets - 1) e.translation += energy;
+      e.add_harmonic(std::min(n, nodes - n), energy);  // n and nodes - n are +-n
     }
   }
 }
@@ -166,7 +178,11 @@ std::vector<ModeGroup> classify_modes(const Model& model, const DofMap& dofs, co
         continue;
       }
     }
-    groups.push_back({{m}, f, "other"});
+    ModeGroup g;
+    g.modes = {m};
+    g.frequency_hz = f;
+    g.type = "other";
+    groups.push_back(g);
   }
   // Mass weights: the diagonal; on a plane-stress rim the row sums (lumped masses, whose first
   // moments are exact, so that a rigid motion of the rim has no spurious harmonics).
@@ -189,6 +205,19 @@ std::vector<ModeGroup> classify_modes(const Model& model, const DofMap& dofs, co
     g.frequency_hz = sum / g.modes.size();
     if (!(e.total > 0)) continue;
     const double share = 1 / e.total;
+    double ring = 0;
+    for (std::size_t n = 0; n < e.harmonics.size(); ++n) {
+      ring += e.harmonics[n];
+      if (g.ring_harmonic < 0 || e.harmonics[n] > e.harmonics[g.ring_harmonic])
+        g.ring_harmonic = static_cast<int>(n);
+    }
+    if (ring > 0) {
+      g.ring_harmonic_share = e.harmonics[g.ring_harmonic] / ring;
+      g.ring_share = ring * share;
+      for (double x : e.harmonics) g.ring_harmonic_shares.push_back(x / ring);
+    } else {
+      g.ring_harmonic = -1;
+    }
     if (!model.flexible_rings.empty() && e.lumped * share < tol && g.frequency_hz > 1e-3)
       g.type = "ring";  // the gears stand still: a purely-ring mode
     else if (e.outside * share > tol || model.stages.empty())

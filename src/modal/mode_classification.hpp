@@ -22,6 +22,14 @@ struct ModeGroup {
   std::vector<int> modes;  ///< indices into the frequency list
   double frequency_hz = 0;
   std::string type;  ///< rotational | translational | planet | ring | other
+  /// With an FE ring: the circumferential harmonic |n| that carries the largest part of the
+  /// rings' in-plane kinetic energy in the group (its nodal diameter; rigid rotation counts as
+  /// n = 0, rigid translation as n = 1), that part's share of the rings' energy, and the rings'
+  /// share of the group's kinetic energy. -1 / 0 / 0 without an FE ring or when it stands still.
+  int ring_harmonic = -1;
+  double ring_harmonic_share = 0;
+  double ring_share = 0;
+  std::vector<double> ring_harmonic_shares;  ///< the rings' energy by |n| = 0, 1, ... (sum 1)
 };
 
 /// modes: mass-normalised columns; M: the mass matrix (energy weights).

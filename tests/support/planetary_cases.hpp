@@ -2,7 +2,12 @@
 // Small planetary models shared by the static and assembly tests, as YAML text.
 // lin_parker_loaded(): the Lin & Parker (1999) example (planar) with the carrier driven and the
 // sun as output, ring held by its torsional support. Sun support and DOF set are parameters.
+// lin_parker_fe_ring(): a flexible_rings entry for its ring (used with model.ring=fe).
+#include <cmath>
+#include <sstream>
 #include <string>
+
+#include "core/types.hpp"
 
 namespace hygear::test {
 
@@ -41,6 +46,37 @@ bearings:
   output: {body: sun}
 )";
   return y;
+}
+
+// A thin square-section ring with the rigid ring's mass m and polar inertia J:
+// m = 2 pi R a^2 rho and J = m (R^2 + a^2 / 12) (rotary inertia of the section included).
+struct EquivalentRing {
+  double radius, side;
+};
+inline EquivalentRing equivalent_ring(double m, double J, double rho) {
+  double R = std::sqrt(J / m), a2 = 0;
+  for (int i = 0; i < 50; ++i) {
+    a2 = m / (2 * kPi * R * rho);
+    R = std::sqrt(J / m - a2 / 12);
+  }
+  return {R, std::sqrt(a2)};
+}
+
+// flexible_rings entry for the Lin & Parker ring (m 2.35 kg, J 0.05671875 kg m^2): six supports
+// at the radius where isotropic springs give the rigid ring's 1e8 N/m and 1.890625e7 N m/rad,
+// N k = k_trans and N k r_s^2 = k_tors.
+inline std::string lin_parker_fe_ring(double youngs, int elements) {
+  const double rho = 7850;
+  const EquivalentRing r = equivalent_ring(2.35, 0.05671875, rho);
+  const double k = 1e8 / 6, rs = std::sqrt(1.890625e7 / 1e8);
+  std::ostringstream y;
+  y.precision(17);
+  y << "flexible_rings:\n  - body: ring\n    radius: " << r.radius
+    << "\n    rim_thickness: " << r.side << "\n    face_width: " << r.side
+    << "\n    youngs_modulus: " << youngs << "\n    density: " << rho
+    << "\n    elements: " << elements << "\n    supports: {count: 6, radius: " << rs
+    << ", radial: " << k << ", tangential: " << k << "}\n";
+  return y.str();
 }
 
 }  // namespace hygear::test

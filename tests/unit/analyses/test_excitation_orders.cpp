@@ -87,6 +87,23 @@ TEST_CASE("planet phasing: which mode types a planet-mesh harmonic excites",
     CHECK(find(orders, "st planet mesh x1").excitable_types.front() == "translational");
     CHECK(find(orders, "st planet mesh x2").excitable_types.front() == "planet");
     CHECK(find(orders, "st planet mesh x3").excitable_types.front() == "translational");
+    // The residue classes behind the types: n = +-1, +-2, +-1 (mod 4).
+    CHECK(find(orders, "st planet mesh x1").residue == 1);
+    CHECK(find(orders, "st planet mesh x2").residue == 2);
+    CHECK(find(orders, "st planet mesh x3").residue == 1);
+  }
+  SECTION("five planets, z_s = 61: 61 = 1, 122 = 2, 183 = 3 = -2 (mod 5)") {
+    io::Case c = test::case_from_yaml(stage_case(61, 19, 99, 5));
+    const GearSystem system(std::move(c.model));
+    const auto orders = excitation_orders(system);
+    CHECK(find(orders, "st planet mesh x1").residue == 1);
+    CHECK(find(orders, "st planet mesh x1").excitable_types.front() == "translational");
+    CHECK(find(orders, "st planet mesh x2").residue == 2);
+    CHECK(find(orders, "st planet mesh x2").excitable_types.front() == "planet");
+    CHECK(find(orders, "st planet mesh x3").residue == 2);
+    CHECK(find(orders, "st planet mesh x3").excitable_types.front() == "planet");
+    CHECK(find(orders, "st planet mesh x1").stage == 0);
+    CHECK(find(orders, "sun rotation x1").residue == -1);
   }
   SECTION("rotations and parallel meshes have no rule") {
     io::Case c = test::case_from_yaml(stage_case(20, 25, 70, 3));

@@ -19,37 +19,6 @@ using namespace hygear;
 
 namespace {
 
-// A thin square-section ring with the rigid ring's mass m and polar inertia J:
-// m = 2 pi R a^2 rho and J = m (R^2 + a^2 / 12) (rotary inertia of the section included).
-struct EquivalentRing {
-  double radius, side;
-};
-EquivalentRing equivalent_ring(double m, double J, double rho) {
-  double R = std::sqrt(J / m), a2 = 0;
-  for (int i = 0; i < 50; ++i) {
-    a2 = m / (2 * kPi * R * rho);
-    R = std::sqrt(J / m - a2 / 12);
-  }
-  return {R, std::sqrt(a2)};
-}
-
-// flexible_rings entry for the Lin & Parker ring (m 2.35 kg, J 0.05671875 kg m^2): six supports
-// at the radius where isotropic springs give the rigid ring's 1e8 N/m and 1.890625e7 N m/rad,
-// N k = k_trans and N k r_s^2 = k_tors.
-std::string lin_parker_fe_ring(double youngs, int elements) {
-  const double rho = 7850;
-  const EquivalentRing r = equivalent_ring(2.35, 0.05671875, rho);
-  const double k = 1e8 / 6, rs = std::sqrt(1.890625e7 / 1e8);
-  std::ostringstream y;
-  y.precision(17);
-  y << "flexible_rings:\n  - body: ring\n    radius: " << r.radius
-    << "\n    rim_thickness: " << r.side << "\n    face_width: " << r.side
-    << "\n    youngs_modulus: " << youngs << "\n    density: " << rho
-    << "\n    elements: " << elements << "\n    supports: {count: 6, radius: " << rs
-    << ", radial: " << k << ", tangential: " << k << "}\n";
-  return y.str();
-}
-
 ModalResult modes_of(const std::string& yaml, const std::vector<std::string>& overrides) {
   io::Case c = test::case_from_yaml(yaml, overrides);
   GearSystem system(std::move(c.model));
@@ -64,7 +33,7 @@ TEST_CASE("a very stiff FE ring reproduces the rigid-ring Lin & Parker frequenci
           "[ring][verification]") {
   const std::string base = test::read_file(test::source_path("cases/lin-parker-1999/case.yaml"));
   // E 1e6 times steel: the ring's own modes far above the gear modes (> 1 MHz).
-  const std::string yaml = base + lin_parker_fe_ring(2e16, 144);
+  const std::string yaml = base + test::lin_parker_fe_ring(2e16, 144);
   const ModalResult rigid = modes_of(yaml, {});
   const ModalResult fe = modes_of(yaml, {"model.ring=fe"});
   REQUIRE(rigid.frequencies_hz.size() == 18);
@@ -110,7 +79,7 @@ TEST_CASE("a very stiff FE ring reproduces the rigid ring's static load sharing"
   // Supported sun, a 20 um pin error on planet 1: unequal sharing that depends on every
   // stiffness in the train, the ring's supports included.
   const std::string yaml = test::lin_parker_loaded(false, "planar", pin_error_planet1(20e-6)) +
-                           lin_parker_fe_ring(2e16, 144);
+                           test::lin_parker_fe_ring(2e16, 144);
   const StaticState rigid = equilibrium(yaml, {});
   const StaticState fe = equilibrium(yaml, {"model.ring=fe"});
   const StageSharing sr = sharing(yaml, {}), sf = sharing(yaml, {"model.ring=fe"});
@@ -131,7 +100,7 @@ TEST_CASE("three planets around a floating sun share equally on any flexible rin
   for (const int supports : {4, 5})
     for (const double angle : {0.0, 7.3}) {
       INFO(supports << " supports, carrier at " << angle << " deg");
-      std::string ring = lin_parker_fe_ring(2.06e11, 144);
+      std::string ring = test::lin_parker_fe_ring(2.06e11, 144);
       ring.replace(ring.find("count: 6"), 8, "count: " + std::to_string(supports));
       const std::string yaml =
           test::lin_parker_loaded(true, "planar", pin_error_planet1(15e-6)) + ring;
@@ -158,7 +127,7 @@ TEST_CASE("undamped, constant torque, moving contact on the FE ring: the energy 
   // vibration that the start excites trades energy with the contact's residual ripple) without a
   // trend: the least-squares drift over ten revolutions is 9e-10 J per revolution (1.4e-8 of the
   // strain energy).
-  std::string ring = lin_parker_fe_ring(2.06e11, 144);
+  std::string ring = test::lin_parker_fe_ring(2.06e11, 144);
   const std::size_t sp = ring.find("    supports:");
   ring = ring.substr(0, sp) + "    foundation: {radial: 1.0e9, tangential: 1.0e9}\n";
   std::string yaml = test::lin_parker_loaded(false, "planar") + ring;
@@ -173,7 +142,8 @@ TEST_CASE("the Newton-matrix strategies agree on a gearbox with an FE ring",
   // Moving contacts change the mesh DOFs: refactor looks slots up, low-rank updates a J0 of the
   // whole rim (and in its column-cache form the same), dense assembles J. 300 steps across
   // several element crossings at 6000 rpm of the carrier.
-  std::string yaml = test::lin_parker_loaded(false, "planar") + lin_parker_fe_ring(2.06e11, 144);
+  std::string yaml =
+      test::lin_parker_loaded(false, "planar") + test::lin_parker_fe_ring(2.06e11, 144);
   yaml.replace(yaml.find("speed_rpm: 100"), 14, "speed_rpm: 6000");
   GearSystem system(test::case_from_yaml(yaml, {"model.ring=fe"}).model);
   test::check_strategies_agree(system, {"refactor", "low-rank", "dense"}, 300, 2e-5, 1e-10);
