@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analyses/excitation_orders.hpp"
+#include "analyses/interference.hpp"
 #include "analyses/modal_analysis.hpp"
 #include "analyses/sweep_grid.hpp"
 #include "core/errors.hpp"
@@ -33,7 +34,7 @@ SpeedRange parse_speed_range(const std::string& text, const std::string& option)
   return {v.front(), v.back(), static_cast<int>(v.size())};
 }
 
-nlohmann::json run_campbell_analysis(const GearSystem& system, const ModalSettings& settings,
+CampbellResult run_campbell_analysis(const GearSystem& system, const ModalSettings& settings,
                                      const SpeedRange& speeds, const std::string& out_dir) {
   const Model& model = system.model();
   const std::vector<ExcitationOrder> orders = excitation_orders(system);
@@ -102,7 +103,8 @@ nlohmann::json run_campbell_analysis(const GearSystem& system, const ModalSettin
       {"method", r.method},
       {"tables", {"campbell.csv", "campbell_crossings.csv"}}};
   if (std::isfinite(rated)) j["near_resonances"] = near_resonances_json(r.groups, orders, rated);
-  return j;
+  return {j, run_interference_analysis(system, r.groups, orders, rated, speeds.start_rpm,
+                                       speeds.stop_rpm, out_dir)};
 }
 
 }  // namespace hygear

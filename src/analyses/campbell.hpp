@@ -21,9 +21,16 @@ struct SpeedRange {
 /// Parses START:STOP:COUNT ("0:1800:181"); InputError naming `option` otherwise.
 SpeedRange parse_speed_range(const std::string& text, const std::string& option);
 
+struct CampbellResult {
+  nlohmann::json campbell;      ///< summary.json "campbell"
+  nlohmann::json interference;  ///< summary.json "interference" (null without a planet stage)
+};
+
 /// Writes campbell.csv (speed against every mode group and order line), campbell_crossings.csv
-/// (order, mode, crossing speed) and returns the summary.json "campbell" object.
-nlohmann::json run_campbell_analysis(const GearSystem& system, const ModalSettings& settings,
+/// (order, mode, crossing speed) and interference.csv (the same modes by nodal diameter against
+/// the planet-mesh harmonics at the case's speed, analyses/interference.hpp) and returns the
+/// summary.json "campbell" and "interference" objects.
+CampbellResult run_campbell_analysis(const GearSystem& system, const ModalSettings& settings,
                                      const SpeedRange& speeds, const std::string& out_dir);
 
 }  // namespace hygear

@@ -91,8 +91,9 @@ void print_modal(const nlohmann::json& m) {
   if (m.contains("near_resonances")) print_near_resonances(m["near_resonances"]);
 }
 
-// Campbell diagram over the --speed-rpm range (default 0 to 1.25 x the case's speed).
-nlohmann::json run_campbell(const GearSystem& system, const ModalSettings& modal,
+// Campbell diagram over the --speed-rpm range (default 0 to 1.25 x the case's speed), and the
+// interference diagram of the planet stage at the case's speed.
+CampbellResult run_campbell(const GearSystem& system, const ModalSettings& modal,
                             const std::string& range, const std::string& dir) {
   const Model& model = system.model();
   std::string text = range;
@@ -106,13 +107,26 @@ nlohmann::json run_campbell(const GearSystem& system, const ModalSettings& modal
     text = buf;
   }
   log::info("Campbell diagram ...");
-  nlohmann::json j =
+  CampbellResult result =
       run_campbell_analysis(system, modal, parse_speed_range(text, "--speed-rpm"), dir);
+  const nlohmann::json& j = result.campbell;
   std::printf("campbell: %d mode groups, %d orders, %zu crossings from %.6g to %.6g rpm\n",
               j["mode_groups"].get<int>(), j["orders"].get<int>(), j["crossings"].size(),
               j["speed_rpm"]["start"].get<double>(), j["speed_rpm"]["stop"].get<double>());
   if (j.contains("near_resonances")) print_near_resonances(j["near_resonances"]);
-  return j;
+  if (const nlohmann::json& f = result.interference; !f.is_null()) {
+    std::printf(
+        "interference (%s, %d planets): %zu coincidences (a mode within 5 %% of a "
+        "planet-mesh harmonic and not ruled out by phasing), %zu ruled out\n",
+        f["stage"].get<std::string>().c_str(), f["planets"].get<int>(), f["coincidences"].size(),
+        f["ruled_out"].size());
+    for (const auto& c : f["coincidences"])
+      std::printf("    %10.2f Hz %-13s  nodal diameter %-4s %-22s %+6.2f %%\n",
+                  c["frequency_hz"].get<double>(), c["type"].get<std::string>().c_str(),
+                  c["nodal_diameter"].is_null() ? "-" : c["nodal_diameter"].dump().c_str(),
+                  c["order"].get<std::string>().c_str(), c["separation_percent"].get<double>());
+  }
+  return result;
 }
 
 void print_dynamic(const nlohmann::json& d) {
@@ -241,11 +255,13 @@ int execute(Command command, const CommonOptions& opt) {
     return 0;
   }
   if (command == Command::Campbell) {
-    summary["campbell"] = run_campbell(system, c.analyses.modal, opt.speed_rpm, dir);
+    CampbellResult r = run_campbell(system, c.analyses.modal, opt.speed_rpm, dir);
+    summary["campbell"] = std::move(r.campbell);
+    if (!r.interference.is_null()) summary["interference"] = std::move(r.interference);
     summary["interrupted"] = false;
     output::write_json_atomic(dir + "/summary.json", summary);
-    std::printf("results in %s (summary.json, campbell.csv, campbell_crossings.csv)\n",
-                dir.c_str());
+    std::printf("results in %s (summary.json, campbell.csv, campbell_crossings.csv%s)\n",
+                dir.c_str(), summary.contains("interference") ? ", interference.csv" : "");
     return 0;
   }
   AnalysisChoice run{c.analyses.statics.requested, c.analyses.modal.requested,
