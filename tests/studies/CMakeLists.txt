@@ -47,6 +47,18 @@ add_test(NAME studies/spectra
                  -o ${PROJECT_BINARY_DIR}/studies-campbell/spectra)
 set_tests_properties(studies/spectra PROPERTIES LABELS study TIMEOUT 60)
 
+# The interference diagram (postprocess/plot_interference.py, doc/campbell.md "Interference
+# diagram") of cases/wtg-1.5mw on its FE ring, PNG only (~2 s); --check fails unless every
+# excitation line's nodal diameters follow l z +- n = 0 (mod N) with z_s and z_r, every row's
+# flags and separations and the coincidences recompute from the tables, and the rule's
+# hand-worked cases (N = 3, 4, 5) hold. Label study (release pass only).
+add_test(NAME studies/interference
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postprocess/plot_interference.py --smoke --check
+                 ${PROJECT_SOURCE_DIR}/cases/wtg-1.5mw --set model.ring=fe --log --fmax 5000
+                 --hygear $<TARGET_FILE:hygear>
+                 -o ${PROJECT_BINARY_DIR}/studies-campbell/interference)
+set_tests_properties(studies/interference PROPERTIES LABELS study TIMEOUT 60)
+
 # The run-up waterfall (postprocess/waterfall.py, doc/campbell.md "Run-up waterfall"): a short
 # run-up of cases/wtg-1.5mw (15.8 -> 17 rpm in 3.2 s, PNG only, ~4 s) and its Campbell diagram;
 # --check fails unless the h1-h2 DTE's h1-h2 x1 order peaks within 2 % of its crossing with the
