@@ -130,7 +130,7 @@ def draw(f, a, fig_dir, saved, title):
     fig, ax = plt.subplots(figsize=(8.6, 5.6))
     ax.axvspan(-0.4, n_p / 2 + 0.4, color="0.93", zorder=0)   # the fundamental classes 0..N/2
     # Excitation: levels, excited nodal diameters with the speed band, the zig-zag.
-    zig = [(0.0, 0.0)]
+    zig = [] if a.log else [(0.0, 0.0)]   # the zig-zag starts at l = 0 (not on a log axis)
     for line in lines:
         l, fl = line["harmonic"], line["frequency_hz"]
         c = LINE_COLOURS.get(l, "C4")
