@@ -30,6 +30,50 @@ def add_hygear_option(ap):
                     help="hygear binary (default build/bin/hygear)")
 
 
+def add_campbell_source_options(ap):
+    """The options of a script that draws from `hygear campbell`: CASE (run it) or --from DIR,
+    --hygear, --speed-rpm, --set, -o and --figures (read back with campbell_folder)."""
+    ap.add_argument("case", nargs="?", help="case file or folder (runs hygear campbell)")
+    ap.add_argument("--from", dest="src", help="an existing hygear campbell output folder (no run)")
+    add_hygear_option(ap)
+    ap.add_argument("--speed-rpm", help="START:STOP:COUNT for hygear campbell (default: its own, 0-1.25 x case)")
+    ap.add_argument("--set", action="append", default=[], help="a case override for hygear campbell (repeatable)")
+    ap.add_argument("-o", "--out", help="hygear campbell output folder (default results/<case>-campbell)")
+    ap.add_argument("--figures", help="figure folder (default the output folder)")
+
+
+def parse_campbell_args(ap, argv):
+    """Adds --smoke and --formats to the parser of a campbell-drawing script, parses argv,
+    requires CASE or --from (not both) and sets the figure formats (PNG only with --smoke)."""
+    ap.add_argument("--smoke", action="store_true", help="PNG only (unless --formats)")
+    add_formats_option(ap)
+    a = ap.parse_args(argv)
+    if bool(a.case) == bool(a.src):
+        ap.error("give a CASE or --from DIR")
+    set_figure_formats(a.formats, quick=a.smoke)
+    return a
+
+
+def campbell_folder(a, extra=()):
+    """The hygear campbell output folder of a script's options (add_campbell_source_options):
+    a.src as it is, or a.case run into a.out (default results/<case name>-campbell) with
+    --speed-rpm, the --set overrides and the extra arguments. Raises RunError."""
+    if a.src:
+        return os.path.abspath(a.src)
+    if not os.access(a.hygear, os.X_OK):
+        raise RunError(f"hygear binary not found or not executable: {a.hygear}")
+    base = os.path.basename(a.case.rstrip("/"))
+    name = os.path.splitext(base)[0] if base.endswith((".yaml", ".yml")) else base
+    out = os.path.abspath(a.out or os.path.join(REPO, "results", name + "-campbell"))
+    cmd = [a.hygear, "campbell", a.case, "-o", out, *extra]
+    if a.speed_rpm:
+        cmd += ["--speed-rpm", a.speed_rpm]
+    for s in a.set:
+        cmd += ["--set", s]
+    run(cmd)
+    return out
+
+
 def quote(s):
     return f"'{s}'" if (" " in s or "{" in s or "[" in s) else s
 

@@ -42,11 +42,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cli_runs import (RunError, add_formats_option, excitation_orders, finish, read_csv, read_json,  # noqa: E402
-                      run, save_figure, set_figure_formats)
-from cli_runs import add_hygear_option, script_parser  # noqa: E402
+from cli_runs import (RunError, excitation_orders, finish, read_csv, read_json,  # noqa: E402
+                      save_figure)
+from cli_runs import add_campbell_source_options, campbell_folder, parse_campbell_args, script_parser  # noqa: E402
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DPI = 110
 BAND = 0.05          # the +-5 % band around the case speed (and of the near-resonance list)
 MODE_COLOURS = {"rotational": "k", "translational": "saddlebrown", "planet": "darkviolet",
@@ -318,13 +317,7 @@ def dlf_figure(data, a, fig_dir, saved):
 
 def parse_args(argv):
     ap = script_parser(__doc__)
-    ap.add_argument("case", nargs="?", help="case file or folder (runs hygear campbell)")
-    ap.add_argument("--from", dest="src", help="an existing hygear campbell output folder (no run)")
-    add_hygear_option(ap)
-    ap.add_argument("--speed-rpm", help="START:STOP:COUNT for hygear campbell (default: its own, 0-1.25 x case)")
-    ap.add_argument("--set", action="append", default=[], help="a case override for hygear campbell (repeatable)")
-    ap.add_argument("-o", "--out", help="hygear campbell output folder (default results/<case>-campbell)")
-    ap.add_argument("--figures", help="figure folder (default the output folder)")
+    add_campbell_source_options(ap)
     ap.add_argument("--fmax", type=float, help="frequency axis limit [Hz] (default: the highest order line at "
                     "the top speed, at most --fmax-cap)")
     ap.add_argument("--fmax-cap", type=float, default=5000.0, help="upper bound of the default --fmax (5000 Hz)")
@@ -332,33 +325,14 @@ def parse_args(argv):
                     "planet-mesh harmonic at the top speed; 0 = no zoom panel)")
     ap.add_argument("--dlf-digest", help="drivetrain_study.py results.json: also plot the load factors vs speed")
     ap.add_argument("--dlf-variant", default="a", help="its variant (default a = cases/wtg-1.5mw; d = drivetrain)")
-    ap.add_argument("--smoke", action="store_true", help="PNG only (unless --formats)")
-    add_formats_option(ap)
-    a = ap.parse_args(argv)
-    if bool(a.case) == bool(a.src):
-        ap.error("give a CASE or --from DIR")
-    set_figure_formats(a.formats, quick=a.smoke)
-    return a
+    return parse_campbell_args(ap, argv)
 
 
 def main(argv=None):
     a = parse_args(argv if argv is not None else sys.argv[1:])
     problems, saved = [], []
     try:
-        if a.case:
-            if not os.access(a.hygear, os.X_OK):
-                raise RunError(f"hygear binary not found or not executable: {a.hygear}")
-            base = os.path.basename(a.case.rstrip("/"))
-            name = os.path.splitext(base)[0] if base.endswith((".yaml", ".yml")) else base
-            out = os.path.abspath(a.out or os.path.join(REPO, "results", name + "-campbell"))
-            cmd = [a.hygear, "campbell", a.case, "-o", out]
-            if a.speed_rpm:
-                cmd += ["--speed-rpm", a.speed_rpm]
-            for s in a.set:
-                cmd += ["--set", s]
-            run(cmd)
-        else:
-            out = os.path.abspath(a.src)
+        out = campbell_folder(a)
         fig_dir = os.path.abspath(a.figures or out)
         data = load(out)
         summ = data[4]

@@ -40,11 +40,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cli_runs import (RunError, add_formats_option, add_hygear_option, finish, read_csv,  # noqa: E402
-                      read_json, run, save_figure, script_parser, set_figure_formats)
+from cli_runs import (RunError, add_campbell_source_options, campbell_folder, finish,  # noqa: E402
+                      parse_campbell_args, read_csv, read_json, save_figure, script_parser)
 from plot_campbell import MODE_COLOURS  # noqa: E402
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DPI = 110
 LINE_COLOURS = {1: "C3", 2: "C0", 3: "C2"}
 MAX_LABELS = 12
@@ -204,45 +203,20 @@ def draw(f, a, fig_dir, saved, title):
 
 def parse_args(argv):
     ap = script_parser(__doc__)
-    ap.add_argument("case", nargs="?", help="case file or folder (runs hygear campbell)")
-    ap.add_argument("--from", dest="src", help="an existing hygear campbell output folder (no run)")
-    add_hygear_option(ap)
-    ap.add_argument("--speed-rpm", help="START:STOP:COUNT for hygear campbell: the speed band (default its own)")
-    ap.add_argument("--set", action="append", default=[], help="a case override (repeatable), e.g. model.ring=fe")
-    ap.add_argument("-o", "--out", help="hygear campbell output folder (default results/<case>-campbell)")
-    ap.add_argument("--figures", help="figure folder (default the output folder)")
+    add_campbell_source_options(ap)   # --speed-rpm: the speed band; --set e.g. model.ring=fe
     ap.add_argument("--stem", default="interference", help="figure file name without extension")
     ap.add_argument("--fmax", type=float, help="frequency axis limit [Hz]")
     ap.add_argument("--log", action="store_true", help="logarithmic frequency axis (FE rings: modes to kHz)")
     ap.add_argument("--nd-max", type=int, help="largest nodal diameter shown (default the largest below --fmax)")
     ap.add_argument("--check", action="store_true", help="recheck the rule and the coincidences (exit 1 if off)")
-    ap.add_argument("--smoke", action="store_true", help="PNG only (unless --formats)")
-    add_formats_option(ap)
-    a = ap.parse_args(argv)
-    if bool(a.case) == bool(a.src):
-        ap.error("give a CASE or --from DIR")
-    set_figure_formats(a.formats, quick=a.smoke)
-    return a
+    return parse_campbell_args(ap, argv)
 
 
 def main(argv=None):
     a = parse_args(argv if argv is not None else sys.argv[1:])
     problems, saved = [], []
     try:
-        if a.case:
-            if not os.access(a.hygear, os.X_OK):
-                raise RunError(f"hygear binary not found or not executable: {a.hygear}")
-            base = os.path.basename(a.case.rstrip("/"))
-            name = os.path.splitext(base)[0] if base.endswith((".yaml", ".yml")) else base
-            out = os.path.abspath(a.out or os.path.join(REPO, "results", name + "-campbell"))
-            cmd = [a.hygear, "campbell", a.case, "-o", out, "--quiet"]
-            if a.speed_rpm:
-                cmd += ["--speed-rpm", a.speed_rpm]
-            for s in a.set:
-                cmd += ["--set", s]
-            run(cmd)
-        else:
-            out = os.path.abspath(a.src)
+        out = campbell_folder(a, extra=["--quiet"])
         fig_dir = os.path.abspath(a.figures or out)
         summ = read_json(os.path.join(out, "summary.json"))
         if "interference" not in summ:

@@ -1,11 +1,13 @@
 #pragma once
 // Test support: the modes and static equilibria the FE-ring verifications compare, rigid ring
 // against flexible rim: every mode of a small model (dense), the lowest `count` of a large one
-// (shift-invert); the equilibrium with the first carrier at an angle; equal load sharing.
+// (shift-invert), or all by the dense solver (dense_modes); the equilibrium with the first carrier
+// at an angle; equal load sharing.
 #include <catch2/catch.hpp>
 
 #include "analyses/modal_analysis.hpp"
 #include "analyses/static_analysis.hpp"
+#include "support/case_text.hpp"
 
 namespace hygear::test {
 
@@ -14,6 +16,20 @@ inline ModalResult modes_of(const GearSystem& system, int count) {
   s.method = system.dofs().size() > 100 ? "shift-invert" : "dense";
   s.count = system.dofs().size() > 100 ? count : 0;
   return compute_modes(system, Configuration::initial(system.model()), s);
+}
+
+/// Every mode of a case by the dense solver (also of a model larger than modes_of's limit).
+inline ModalResult dense_modes(io::Case c) {
+  GearSystem system(std::move(c.model));
+  ModalSettings s;
+  s.method = "dense";
+  return compute_modes(system, Configuration::initial(system.model()), s);
+}
+
+/// The same for YAML text with --set style overrides.
+inline ModalResult dense_modes(const std::string& yaml,
+                               const std::vector<std::string>& overrides = {}) {
+  return dense_modes(case_from_yaml(yaml, overrides));
 }
 
 inline StaticState equilibrium(const GearSystem& system, double carrier_deg = 0) {

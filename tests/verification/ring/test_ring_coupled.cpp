@@ -13,29 +13,18 @@
 #include "integrators/generalized_alpha.hpp"
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
+#include "support/ring_equilibria.hpp"
 #include "support/transient_checks.hpp"
 
 using namespace hygear;
-
-namespace {
-
-ModalResult modes_of(const std::string& yaml, const std::vector<std::string>& overrides) {
-  io::Case c = test::case_from_yaml(yaml, overrides);
-  GearSystem system(std::move(c.model));
-  ModalSettings s;
-  s.method = "dense";
-  return compute_modes(system, Configuration::initial(system.model()), s);
-}
-
-}  // namespace
 
 TEST_CASE("a very stiff FE ring reproduces the rigid-ring Lin & Parker frequencies",
           "[ring][verification]") {
   const std::string base = test::read_file(test::source_path("cases/lin-parker-1999/case.yaml"));
   // E 1e6 times steel: the ring's own modes far above the gear modes (> 1 MHz).
   const std::string yaml = base + test::lin_parker_fe_ring(2e16, 144);
-  const ModalResult rigid = modes_of(yaml, {});
-  const ModalResult fe = modes_of(yaml, {"model.ring=fe"});
+  const ModalResult rigid = test::dense_modes(yaml, {});
+  const ModalResult fe = test::dense_modes(yaml, {"model.ring=fe"});
   REQUIRE(rigid.frequencies_hz.size() == 18);
   REQUIRE(fe.frequencies_hz.size() == 15 + 3 * 144);
   for (int m = 1; m < 18; ++m) {

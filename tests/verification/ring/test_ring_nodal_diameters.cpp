@@ -12,27 +12,17 @@
 #include "analyses/modal_analysis.hpp"
 #include "support/case_text.hpp"
 #include "support/planetary_cases.hpp"
+#include "support/ring_equilibria.hpp"
 #include "support/ring_theory.hpp"
 
 using namespace hygear;
-
-namespace {
-
-ModalResult modes_of(io::Case c) {
-  GearSystem system(std::move(c.model));
-  ModalSettings s;
-  s.method = "dense";
-  return compute_modes(system, Configuration::initial(system.model()), s);
-}
-
-}  // namespace
 
 TEST_CASE("the free ring's classified nodal diameters are its analytic harmonics",
           "[ring][verification][interference]") {
   io::Case c = io::read_case(test::source_path("cases/nafems-ring/case.yaml"));
   const RingMesh mesh = c.model.flexible_rings.at(0).mesh;
   const RingSection& s = mesh.section;
-  const ModalResult r = modes_of(std::move(c));
+  const ModalResult r = test::dense_modes(std::move(c));
   const test::RingTheory theory = test::ring_theory(mesh);
   std::set<int> flexural;
   for (const ModeGroup& g : r.groups) {
@@ -75,7 +65,7 @@ TEST_CASE("the free ring's classified nodal diameters are its analytic harmonics
 TEST_CASE("on a planetary's FE ring the nodal diameter's class is the mode type's",
           "[ring][verification][interference]") {
   const std::string base = test::read_file(test::source_path("cases/lin-parker-1999/case.yaml"));
-  const ModalResult r = modes_of(
+  const ModalResult r = test::dense_modes(
       test::case_from_yaml(base + test::lin_parker_fe_ring(2.06e11, 72), {"model.ring=fe"}));
   std::set<std::string> seen;
   for (const ModeGroup& g : r.groups) {
@@ -103,7 +93,7 @@ TEST_CASE("a thin free ring's nodal diameters and the inextensional thin-ring fo
                              {"flexible_rings.0.section.diameter=0.01"});
   const RingMesh mesh = c.model.flexible_rings.at(0).mesh;
   const RingSection& s = mesh.section;
-  const ModalResult r = modes_of(std::move(c));
+  const ModalResult r = test::dense_modes(std::move(c));
   std::set<int> seen;
   for (const ModeGroup& g : r.groups) {
     const int n = g.ring_harmonic;
