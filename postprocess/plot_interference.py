@@ -222,6 +222,8 @@ def main(argv=None):
         if "interference" not in summ:
             raise RunError(f"{out}/summary.json has no 'interference' (no planetary stage?)")
         f = summ["interference"]
+        if f["case_speed_rpm"] is None:
+            raise RunError("the case gives no input speed (loads.input.speed_rpm): no harmonic to draw")
         rows = read_csv(os.path.join(out, "interference.csv"))
         if a.check:
             p = check(f, rows)
