@@ -19,6 +19,15 @@ option(HYGEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(HYGEAR_WITH_PETSC "Build the PETSc linear-solver backend (reserved; not yet implemented)" OFF)
 option(HYGEAR_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(HYGEAR_FUZZ "Build the libFuzzer harness of the case reader (clang++; doc/fuzzing.md)" OFF)
+# Unity (jumbo) build: each target's sources compiled 8 to a translation unit, so Eigen's,
+# VTK's and Catch2's headers are parsed once per 8 files; 2.6x faster for src/analyses under the
+# sanitizers (doc/performance.md, "CI time"). CI's sanitizer pass uses it; the release build
+# does not, so that every file keeps compiling on its own.
+option(HYGEAR_UNITY "Unity build (CI's sanitizer pass)" OFF)
+if(HYGEAR_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(HYGEAR_WERROR)

@@ -6,6 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
+  ninja-build            # build tool: overlaps the libraries' compiles (scripts/build.sh)
   libeigen3-dev          # dense and sparse linear algebra
   libsuitesparse-dev     # CHOLMOD, UMFPACK, KLU
   libspectra-dev         # sparse shift-invert eigen solver (header-only)

@@ -14,15 +14,22 @@ mapfile -t sources < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'tests/*.cpp' 'tests
 clang-format --dry-run --Werror "${sources[@]}"
 
 echo "== release build (-Wall -Wextra -Werror)"
-bash scripts/build.sh build
+# Both builds are unity builds (CMakeLists.txt, HYGEAR_UNITY; 8 files a translation unit): they
+# take about half the time; a default (non-unity) build still compiles each file on its own.
+bash scripts/build.sh build -DHYGEAR_UNITY=ON
 (cd build && ctest --output-on-failure -j "$(nproc)")
 
 if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   echo "== ASan + UBSan build"
   # Warnings are errors in the release build; GCC 12 gives false maybe-uninitialized
   # warnings inside <regex> under the sanitizers, so this build does not use -Werror.
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHYGEAR_SANITIZE=ON -DHYGEAR_WERROR=OFF \
-    > build-asan.cmake.log 2>&1 || { cat build-asan.cmake.log; exit 1; }
+  generator=()
+  if [[ ! -f build-asan/CMakeCache.txt ]] && command -v ninja > /dev/null; then
+    generator=(-G Ninja)
+  fi
+  cmake -S . -B build-asan "${generator[@]}" -DCMAKE_BUILD_TYPE=Debug -DHYGEAR_SANITIZE=ON \
+    -DHYGEAR_WERROR=OFF -DHYGEAR_UNITY=ON > build-asan.cmake.log 2>&1 ||
+    { cat build-asan.cmake.log; exit 1; }
   cmake --build build-asan -j "$(nproc)"
   # The reduced paper studies (label "study") and the checks of the bundled 25 000-DOF ring
   # meshes (label "heavy") ran in the release pass; here they would take far longer and add no

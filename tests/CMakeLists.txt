@@ -10,11 +10,24 @@ target_link_libraries(hygear_catch_main PUBLIC Catch2::Catch2)
 set(_test_defs HYGEAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                HYGEAR_CLI="$<TARGET_FILE:hygear>")
 
+# Unity builds (HYGEAR_UNITY): these files' own case texts and constants share names with a
+# neighbour's (kCase, kBaseline, solid_ring, ...), so each compiles on its own.
+set(hygear_own_translation_unit
+    cli/input_errors/test_bad_shaft_input.cpp cli/input_errors/test_check_rejects.cpp
+    cli/input_errors/test_odd_inputs.cpp cli/resonance/test_design_factors_cli.cpp
+    cli/resonance/test_interference_cli.cpp cli/transient/test_run_up_cli.cpp
+    cli/transient/test_transient_options.cpp verification/ring/test_ring_coupled.cpp
+    verification/ring/test_solid_rim_coupled.cpp verification/shafts/test_supports.cpp)
+
 function(hygear_test_dir kind dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${dir}/*.cpp)
   if(NOT _src)
     return()
   endif()
+  foreach(_own ${hygear_own_translation_unit})
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${_own}
+                                PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endforeach()
   set(_name test_${kind}_${dir})
   add_executable(${_name} ${_src} $<TARGET_OBJECTS:hygear_catch_main>)
   target_link_libraries(${_name} PRIVATE hygear_analyses Catch2::Catch2)

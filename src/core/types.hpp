@@ -15,6 +15,7 @@ using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using Triplet = Eigen::Triplet<double, int>;
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;  ///< one degree [rad]
 inline double deg2rad(double deg) {
   return deg * kPi / 180.0;
 }

@@ -15,8 +15,6 @@ namespace hygear::excitation {
 
 namespace {
 
-constexpr int kMaxHarmonics = 10000;
-
 // sin(pi x), exactly 0 for whole x (argument reduced exactly to [-1/2, 1/2] around a whole
 // number before multiplying by pi).
 double sin_pi(double x) {
@@ -79,8 +77,9 @@ FourierCoefficients contact_ratio_coefficients(double mean_stiffness,
         << transverse_contact_ratio << ")";
   else if (!(overlap_ratio >= 0) || !std::isfinite(overlap_ratio))
     why << "overlap ratio eps_beta must be non-negative and finite (got " << overlap_ratio << ")";
-  else if (harmonics < 0 || harmonics > kMaxHarmonics)
-    why << "number of harmonics must lie in [0, " << kMaxHarmonics << "] (got " << harmonics << ")";
+  else if (harmonics < 0 || harmonics > kMaxStiffnessHarmonics)
+    why << "number of harmonics must lie in [0, " << kMaxStiffnessHarmonics << "] (got "
+        << harmonics << ")";
   if (!why.str().empty()) throw std::invalid_argument(why.str());
 
   // Spur wave k_pair (n + 1[0 <= theta < 2 pi f]): a_j = (k_pair / pi) int_0^{2 pi f} cos j theta,

@@ -13,7 +13,7 @@ namespace hygear::excitation {
 
 namespace {
 
-constexpr std::size_t kMaxHarmonics = 10000;
+constexpr std::size_t kMaxHarmonics = kMaxStiffnessHarmonics;
 
 class FourierStiffness final : public MeshStiffness {
  public:

@@ -12,6 +12,9 @@
 
 namespace hygear::excitation {
 
+/// The most harmonics a stiffness series may have (a bound against a mistyped count).
+constexpr int kMaxStiffnessHarmonics = 10000;
+
 class MeshStiffness {
  public:
   virtual ~MeshStiffness() = default;

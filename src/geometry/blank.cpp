@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/types.hpp"
+
 namespace hygear::geometry {
 
 MassProperties hollow_cylinder(double r_in, double r_out, double b, double rho) {
@@ -20,7 +22,6 @@ MassProperties hollow_cylinder(double r_in, double r_out, double b, double rho) 
     why << "density must be positive (got " << rho << " kg/m^3)";
   if (!why.str().empty()) throw std::invalid_argument(why.str());
 
-  constexpr double kPi = 3.14159265358979323846;
   const double r2_sum = r_out * r_out + r_in * r_in;
   MassProperties p;
   p.mass = rho * kPi * (r_out * r_out - r_in * r_in) * b;

@@ -7,12 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/types.hpp"
+
 namespace hygear::geometry {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 
 /// The streamed parts as one message (4 significant digits).
 template <class... Parts>

@@ -2,36 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "core/types.hpp"
+#include "geometry/iso_units.hpp"
 
 namespace hygear::geometry {
 
 namespace {
 
-constexpr double kMm = 1e-3;  // 1 mm in m
-constexpr double kUm = 1e-6;  // 1 um in m
-
-template <class... Parts>
-[[noreturn]] void fail(const Parts&... parts) {
-  std::ostringstream os;
-  os << std::setprecision(6);
-  (os << ... << parts);
-  throw std::invalid_argument(os.str());
-}
+using iso::kMm;
+using iso::kUm;
 
 /// Scope of ISO 1328-1:2013 clause 1, in mm; negated comparisons reject NaN.
 void require_in_scope(double value_mm, double low, double high, const char* name) {
   if (!(value_mm >= low && value_mm <= high))
-    fail(name, " = ", value_mm, " mm is outside ISO 1328-1:2013 (", low, " to ", high,
-         " mm); its formulae are not to be extrapolated");
+    iso::fail(6, name, " = ", value_mm, " mm is outside ISO 1328-1:2013 (", low, " to ", high,
+              " mm); its formulae are not to be extrapolated");
 }
 
 void validate(int tolerance_class, double d, double mn, double b) {
   if (tolerance_class < 1 || tolerance_class > 11)
-    fail("flank tolerance class must be 1 to 11 (got ", tolerance_class, ")");
+    iso::fail(6, "flank tolerance class must be 1 to 11 (got ", tolerance_class, ")");
   require_in_scope(d / kMm, 5, 15000, "reference diameter d");
   require_in_scope(mn / kMm, 0.5, 70, "normal module m_n");
   require_in_scope(b / kMm, 4, 1200, "face width b");
@@ -77,10 +70,11 @@ FlankTolerances iso1328_tolerances(int tolerance_class, double reference_diamete
 
 double base_pitch_deviation(double single_pitch, double transverse_pressure_angle) {
   if (!(single_pitch >= 0 && std::isfinite(single_pitch)))
-    fail("single pitch tolerance must be finite and not negative (got ", single_pitch, " m)");
+    iso::fail(6, "single pitch tolerance must be finite and not negative (got ", single_pitch,
+              " m)");
   if (!(transverse_pressure_angle > 0 && transverse_pressure_angle < 1.5707963267948966))
-    fail("transverse pressure angle must lie in (0, pi/2) (got ", transverse_pressure_angle,
-         " rad)");
+    iso::fail(6, "transverse pressure angle must lie in (0, pi/2) (got ", transverse_pressure_angle,
+              " rad)");
   return single_pitch * std::cos(transverse_pressure_angle);
 }
 

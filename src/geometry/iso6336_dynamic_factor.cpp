@@ -2,43 +2,36 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "core/types.hpp"
+#include "geometry/iso_units.hpp"
 
 namespace hygear::geometry {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kUm = 1e-6;     // 1 um in m
-constexpr double kMPa = 1e6;     // 1 N/mm^2 in Pa
-constexpr double kNPerMm = 1e3;  // 1 N/mm in N/m
-
-template <class... Parts>
-[[noreturn]] void fail(const Parts&... parts) {
-  std::ostringstream os;
-  os << std::setprecision(4);
-  (os << ... << parts);
-  throw std::invalid_argument(os.str());
-}
+using iso::kMPa;
+using iso::kNPerMm;
+using iso::kUm;
 
 /// Negated comparisons so that NaN is rejected too.
 void require_positive(double value, const char* name) {
   if (!(value > 0 && std::isfinite(value)))
-    fail(name, " must be finite and positive (got ", value, ")");
+    iso::fail(4, name, " must be finite and positive (got ", value, ")");
 }
 
 void require_non_negative(double value, const char* name) {
   if (!(value >= 0 && std::isfinite(value)))
-    fail(name, " must be finite and not negative (got ", value, ")");
+    iso::fail(4, name, " must be finite and not negative (got ", value, ")");
 }
 
 void require_material(const GearMaterial& m, const char* which) {
   if (!(m.sigma_hlim > 0 && std::isfinite(m.sigma_hlim)))
-    fail("sigma_Hlim of the ", which, " must be finite and positive (got ", m.sigma_hlim, " Pa)");
+    iso::fail(4, "sigma_Hlim of the ", which, " must be finite and positive (got ", m.sigma_hlim,
+              " Pa)");
 }
 
 /// y_alpha of one gear, eqs (77)-(79): a factor times f, f capped where the speed band says.
@@ -72,12 +65,13 @@ std::array<double, 7> table8(double eps) {
 }
 
 void validate(const DynamicFactorInput& in) {
-  if (in.z1 < 1) fail("pinion teeth z1 must be positive (got ", in.z1, ")");
+  if (in.z1 < 1) iso::fail(4, "pinion teeth z1 must be positive (got ", in.z1, ")");
   if (in.z2 < in.z1)
-    fail("z2 = ", in.z2, " must be at least z1 = ", in.z1, " (z1 is the pinion, fewer teeth)");
+    iso::fail(4, "z2 = ", in.z2, " must be at least z1 = ", in.z1,
+              " (z1 is the pinion, fewer teeth)");
   require_positive(in.normal_module, "normal module m_n [m]");
   if (!(std::abs(in.helix_angle) < kPi / 2))
-    fail("helix angle must be finite and below 90 deg (got ", in.helix_angle, " rad)");
+    iso::fail(4, "helix angle must be finite and below 90 deg (got ", in.helix_angle, " rad)");
   require_positive(in.face_width, "face width b [m]");
   require_non_negative(in.pinion_speed, "pinion speed n1 [rpm]");
   require_positive(in.tangential_force, "tangential force F_t [N]");
@@ -87,7 +81,8 @@ void validate(const DynamicFactorInput& in) {
   require_positive(in.mesh_stiffness, "mesh stiffness c_gamma_alpha [N/m^2]");
   require_positive(in.reduced_mass, "reduced mass m_red [kg/m]");
   if (!(in.total_contact_ratio > 1 && std::isfinite(in.total_contact_ratio)))
-    fail("total contact ratio epsilon_gamma must exceed 1 (got ", in.total_contact_ratio, ")");
+    iso::fail(4, "total contact ratio epsilon_gamma must exceed 1 (got ", in.total_contact_ratio,
+              ")");
   require_non_negative(in.base_pitch_deviation, "base pitch deviation f_pb [m]");
   require_non_negative(in.profile_form_deviation, "profile form deviation f_falpha [m]");
   if (in.tip_relief) require_non_negative(*in.tip_relief, "tip relief C_a [m]");
@@ -95,10 +90,11 @@ void validate(const DynamicFactorInput& in) {
   if (in.running_in_profile) require_non_negative(*in.running_in_profile, "running-in y_f [m]");
   const bool need_materials = !in.tip_relief || !in.running_in_pitch || !in.running_in_profile;
   if (need_materials && !in.materials)
-    fail("materials are needed for the ", !in.tip_relief ? "running-in tip relief C_ay" : "",
-         !in.tip_relief && (!in.running_in_pitch || !in.running_in_profile) ? " and the " : "",
-         !in.running_in_pitch || !in.running_in_profile ? "running-in allowances y_p, y_f" : "",
-         " (or give them)");
+    iso::fail(
+        4, "materials are needed for the ", !in.tip_relief ? "running-in tip relief C_ay" : "",
+        !in.tip_relief && (!in.running_in_pitch || !in.running_in_profile) ? " and the " : "",
+        !in.running_in_pitch || !in.running_in_profile ? "running-in allowances y_p, y_f" : "",
+        " (or give them)");
   if (in.materials) {
     require_material((*in.materials)[0], "pinion");
     require_material((*in.materials)[1], "wheel");
@@ -133,7 +129,7 @@ double equivalent_mass(double mean_diameter, double base_diameter, double bore_r
   require_positive(base_diameter, "base diameter d_b [m]");
   require_positive(density, "density [kg/m^3]");
   if (!(bore_ratio >= 0 && bore_ratio < 1))
-    fail("bore ratio q = d_i/d_m must lie in [0, 1) (got ", bore_ratio, ")");
+    iso::fail(4, "bore ratio q = d_i/d_m must lie in [0, 1) (got ", bore_ratio, ")");
   const double dm2 = mean_diameter * mean_diameter;
   const double q2 = bore_ratio * bore_ratio;
   return kPi / 8 * dm2 * dm2 / (base_diameter * base_diameter) * (1 - q2 * q2) * density;
@@ -160,7 +156,7 @@ double reduced_mass_external_pair(double mean_diameter1, double base_diameter1, 
                                   double density1, double q2, double density2, double u) {
   require_positive(u, "gear ratio u");
   require_positive(density2, "wheel density [kg/m^3]");
-  if (!(q2 >= 0 && q2 < 1)) fail("wheel bore ratio q2 must lie in [0, 1) (got ", q2, ")");
+  if (!(q2 >= 0 && q2 < 1)) iso::fail(4, "wheel bore ratio q2 must lie in [0, 1) (got ", q2, ")");
   // m1* = pi/8 d_m1^4/d_b1^2 (1 - q1^4) rho1; the wheel's term of (30) is u^2 (1 - q2^4) rho2
   // times the same geometry, so (30) = (7) with m2* = m1* u^2 (1 - q2^4) rho2 / ((1 - q1^4) rho1).
   const double m1 = equivalent_mass(mean_diameter1, base_diameter1, q1, density1);
@@ -172,7 +168,7 @@ double reduced_mass_external_pair(double mean_diameter1, double base_diameter1, 
 PlanetaryReducedMasses planetary_reduced_masses(double sun_mass, double planet_mass, int planets) {
   require_positive(sun_mass, "sun equivalent mass m*_sun [kg/m]");
   require_positive(planet_mass, "planet equivalent mass m*_pla [kg/m]");
-  if (planets < 1) fail("number of planets must be positive (got ", planets, ")");
+  if (planets < 1) iso::fail(4, "number of planets must be positive (got ", planets, ")");
   return {planet_mass * sun_mass / (planets * planet_mass + sun_mass), planet_mass};  // (23), (24)
 }
 
@@ -212,11 +208,11 @@ DynamicFactorResult dynamic_factor(const DynamicFactorInput& in) {
   const double f_pb_eff = in.base_pitch_deviation - r.running_in_pitch;      // (18)
   const double f_fa_eff = in.profile_form_deviation - r.running_in_profile;  // (19)
   if (f_pb_eff < 0)
-    fail("running-in allowance y_p = ", r.running_in_pitch / kUm,
-         " um exceeds f_pb = ", in.base_pitch_deviation / kUm, " um");
+    iso::fail(4, "running-in allowance y_p = ", r.running_in_pitch / kUm,
+              " um exceeds f_pb = ", in.base_pitch_deviation / kUm, " um");
   if (f_fa_eff < 0)
-    fail("running-in allowance y_f = ", r.running_in_profile / kUm,
-         " um exceeds f_falpha = ", in.profile_form_deviation / kUm, " um");
+    iso::fail(4, "running-in allowance y_f = ", r.running_in_profile / kUm,
+              " um exceeds f_falpha = ", in.profile_form_deviation / kUm, " um");
 
   // (15)-(17); C_a stands for min(C_a1 + C_f2, C_a2 + C_f1) of the 2019 edition.
   const double cp = in.single_stiffness;

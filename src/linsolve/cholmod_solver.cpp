@@ -30,7 +30,7 @@ cholmod_sparse lower_view(const SpMat& A) {
   return s;
 }
 
-std::string status_text(int status) {
+std::string cholmod_status_text(int status) {
   switch (status) {
     case CHOLMOD_OK:
       return "ok";
@@ -85,7 +85,8 @@ void CholmodSolver::do_analyze(const SpMat& A) {
   if (impl_->factor) cholmod_free_factor(&impl_->factor, &impl_->common);
   cholmod_sparse view = lower_view(A);
   impl_->factor = cholmod_analyze(&view, &impl_->common);
-  if (!impl_->factor) fail("symbolic analysis failed: " + status_text(impl_->common.status));
+  if (!impl_->factor)
+    fail("symbolic analysis failed: " + cholmod_status_text(impl_->common.status));
 }
 
 void CholmodSolver::do_factorize(const SpMat& A) {
@@ -100,7 +101,8 @@ void CholmodSolver::do_factorize(const SpMat& A) {
   if (c.status == CHOLMOD_NOT_POSDEF || impl_->factor->minor < impl_->factor->n)
     fail("matrix is not positive definite (factorization stopped at column " +
          std::to_string(impl_->factor->minor) + ")");
-  if (!ok || c.status < CHOLMOD_OK) fail("numeric factorization failed: " + status_text(c.status));
+  if (!ok || c.status < CHOLMOD_OK)
+    fail("numeric factorization failed: " + cholmod_status_text(c.status));
   check_rcond(cholmod_rcond(impl_->factor, &c));
 }
 
@@ -115,7 +117,7 @@ void CholmodSolver::do_solve(const Vec& b, Vec& x) const {
   rhs.dtype = CHOLMOD_DOUBLE;
   if (!cholmod_solve2(CHOLMOD_A, impl_->factor, &rhs, nullptr, &impl_->x, nullptr, &impl_->y,
                       &impl_->e, &impl_->common))
-    fail("solve failed: " + status_text(impl_->common.status));
+    fail("solve failed: " + cholmod_status_text(impl_->common.status));
   x = Eigen::Map<const Vec>(static_cast<const double*>(impl_->x->x), b.size());
 }
 

@@ -8,7 +8,7 @@ namespace hygear::linsolve {
 
 namespace {
 
-std::string status_text(int status) {
+std::string klu_status_text(int status) {
   switch (status) {
     case KLU_OK:
       return "ok";
@@ -58,7 +58,7 @@ void KluSolver::do_analyze(const SpMat& A) {
   if (impl_->symbolic) klu_free_symbolic(&impl_->symbolic, &impl_->common);
   impl_->symbolic = klu_analyze(static_cast<int>(A.rows()), ptr(A.outerIndexPtr()),
                                 ptr(A.innerIndexPtr()), &impl_->common);
-  if (!impl_->symbolic) fail("symbolic analysis failed: " + status_text(impl_->common.status));
+  if (!impl_->symbolic) fail("symbolic analysis failed: " + klu_status_text(impl_->common.status));
 }
 
 void KluSolver::do_factorize(const SpMat& A) {
@@ -72,10 +72,10 @@ void KluSolver::do_factorize(const SpMat& A) {
   }
   if (!impl_->numeric || c.status != KLU_OK) {
     impl_->free_numeric();
-    fail("numeric factorization failed: " + status_text(c.status));
+    fail("numeric factorization failed: " + klu_status_text(c.status));
   }
   if (!klu_rcond(impl_->symbolic, impl_->numeric, &c))
-    fail("condition estimate failed: " + status_text(c.status));
+    fail("condition estimate failed: " + klu_status_text(c.status));
   check_rcond(c.rcond);
 }
 
@@ -83,7 +83,7 @@ void KluSolver::do_solve(const Vec& b, Vec& x) const {
   x = b;  // klu_solve overwrites the right-hand side with the solution
   const int n = static_cast<int>(b.size());
   if (!klu_solve(impl_->symbolic, impl_->numeric, n, 1, x.data(), &impl_->common))
-    fail("solve failed: " + status_text(impl_->common.status));
+    fail("solve failed: " + klu_status_text(impl_->common.status));
 }
 
 }  // namespace hygear::linsolve

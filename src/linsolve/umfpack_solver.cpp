@@ -9,7 +9,7 @@ namespace hygear::linsolve {
 
 namespace {
 
-std::string status_text(int status) {
+std::string umfpack_status_text(int status) {
   switch (status) {
     case UMFPACK_OK:
       return "ok";
@@ -84,7 +84,7 @@ void UmfpackSolver::do_analyze(const SpMat& A) {
   // structural and stays valid for any values on this pattern.
   const int status = umfpack_di_symbolic(n, n, A.outerIndexPtr(), A.innerIndexPtr(), nullptr,
                                          &impl_->symbolic, impl_->control, impl_->info);
-  if (status != UMFPACK_OK) fail("symbolic analysis failed: " + status_text(status));
+  if (status != UMFPACK_OK) fail("symbolic analysis failed: " + umfpack_status_text(status));
 }
 
 void UmfpackSolver::do_factorize(const SpMat& A) {
@@ -96,7 +96,7 @@ void UmfpackSolver::do_factorize(const SpMat& A) {
   // UMFPACK_WARNING_singular_matrix still returns a Numeric object (with a zero pivot): reject.
   if (status < UMFPACK_OK || status == UMFPACK_WARNING_singular_matrix) {
     impl_->free_numeric();
-    fail("numeric factorization failed: " + status_text(status));
+    fail("numeric factorization failed: " + umfpack_status_text(status));
   }
   check_rcond(impl_->info[UMFPACK_RCOND]);
 }
@@ -108,7 +108,7 @@ void UmfpackSolver::do_solve(const Vec& b, Vec& x) const {
   const int status = umfpack_di_wsolve(
       UMFPACK_A, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr(), x.data(), b.data(),
       impl_->numeric, impl_->control, impl_->info, impl_->wi.data(), impl_->w.data());
-  if (status != UMFPACK_OK) fail("solve failed: " + status_text(status));
+  if (status != UMFPACK_OK) fail("solve failed: " + umfpack_status_text(status));
 }
 
 }  // namespace hygear::linsolve

@@ -1,16 +1,32 @@
 #pragma once
-// Reading back what the VTK writer wrote, for the output tests: a point, a cell's point ids,
-// the polygons a cell draws.
+// Reading back what the VTK writer wrote, for the output tests: a file, a point, a cell's point
+// ids, the polygons a cell draws.
+#include <filesystem>
 #include <vector>
+
+#include <catch2/catch.hpp>
 
 #include <vtkCellType.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include "core/types.hpp"
 
 namespace hygear::test {
+
+/// A .vtp read back with VTK's own reader (the test fails if it cannot).
+inline vtkSmartPointer<vtkPolyData> read_vtp(const std::filesystem::path& file) {
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  REQUIRE(reader->GetErrorCode() == 0);
+  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
+  REQUIRE(pd != nullptr);
+  return pd;
+}
 
 inline Vec3 point(vtkPolyData* pd, vtkIdType i) {
   double x[3];

@@ -2,15 +2,17 @@
 // of maxima (seed paper eq 26) dilutes when the planets peak at different instants, the
 // instantaneous N max F_i / sum F does not.
 #include <catch2/catch.hpp>
+
 #include <cmath>
+#include "core/types.hpp"
 
 #include "analyses/dynamic_statistics.hpp"
 
 using namespace hygear;
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+using hygear::kPi;
+
+namespace {}
 
 TEST_CASE("ripple in opposite phase: eq 26 sees equal sharing, the instant does not",
           "[analyses][load-sharing]") {

@@ -2,6 +2,8 @@
 // (src/excitation/loads_in_time.hpp).
 #include <catch2/catch.hpp>
 
+#include "core/types.hpp"
+
 #include <unistd.h>
 #include <atomic>
 #include <cmath>
@@ -17,9 +19,9 @@ using namespace hygear::excitation;
 using Catch::Contains;
 namespace fs = std::filesystem;
 
-namespace {
+using hygear::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
+namespace {
 
 // A CSV file in the temp directory, removed when the test is done.
 class TempCsv {

@@ -1,6 +1,8 @@
 // Planetary mesh phasing (src/excitation/mesh_phasing.hpp).
 #include <catch2/catch.hpp>
 
+#include "core/types.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -10,9 +12,9 @@
 using namespace hygear::excitation;
 using Catch::Contains;
 
-namespace {
+using hygear::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
+namespace {
 
 std::vector<double> equally_spaced(int n) {
   std::vector<double> psi;

@@ -1,6 +1,8 @@
 // Mesh stiffness models (src/excitation/mesh_stiffness.hpp) against hand values and quadrature.
 #include <catch2/catch.hpp>
 
+#include "core/types.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -10,9 +12,9 @@
 using namespace hygear::excitation;
 using Catch::Contains;
 
-namespace {
+using hygear::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
+namespace {
 
 // Mean over [0, 2 pi) by the midpoint rule (exact for trigonometric polynomials of degree < n,
 // second order for piecewise-linear functions).

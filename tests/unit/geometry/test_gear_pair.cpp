@@ -1,6 +1,8 @@
 // Gear-pair geometry and ISO 6336-1 stiffness against hand/textbook numbers.
 #include <catch2/catch.hpp>
 
+#include "core/types.hpp"
+
 #include <cmath>
 
 #include "geometry/gear_pair.hpp"
@@ -8,10 +10,11 @@
 using namespace hygear::geometry;
 using Catch::Contains;
 
+using hygear::kDeg;
+using hygear::kPi;
+
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
 constexpr double kMm = 1e-3;
 constexpr double kNmmUm = 1e9;  // 1 N/(mm um) in N/m^2
 

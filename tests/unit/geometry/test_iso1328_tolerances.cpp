@@ -3,6 +3,10 @@
 // the errors handed to a dynamics model.
 #include <catch2/catch.hpp>
 
+#include "core/types.hpp"
+
+#include "geometry/iso_units.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -11,10 +15,10 @@
 using namespace hygear::geometry;
 using Catch::Contains;
 
-namespace {
+using hygear::kDeg;
+using hygear::geometry::iso::kUm;
 
-constexpr double kUm = 1e-6;
-constexpr double kDeg = 3.14159265358979323846 / 180;
+namespace {
 
 /// All eight tolerances [um] in the order of the table below.
 std::array<double, 8> in_um(const FlankTolerances& t) {

@@ -2,6 +2,10 @@
 // every speed range, the standard's limits and boundaries, and bad input.
 #include <catch2/catch.hpp>
 
+#include "core/types.hpp"
+
+#include "geometry/iso_units.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -12,11 +16,12 @@
 using namespace hygear::geometry;
 using Catch::Contains;
 
+using hygear::kDeg;
+using hygear::kPi;
+using hygear::geometry::iso::kUm;
+
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
-constexpr double kUm = 1e-6;
 constexpr double kNPerMmUm = 1e9;  // 1 N/(mm um) in N/m^2
 
 /// A case whose numbers are easy by hand: z1 = 20, m_n = 5 mm, spur (d1 = 0.1 m), b = 0.1 m,

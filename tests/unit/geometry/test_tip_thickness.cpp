@@ -1,6 +1,8 @@
 // Tip tooth thickness (ISO 21771) and the pointed-teeth and finiteness checks of the pair.
 #include <catch2/catch.hpp>
 
+#include "core/types.hpp"
+
 #include <cmath>
 
 #include "geometry/gear_pair.hpp"
@@ -8,9 +10,10 @@
 using namespace hygear::geometry;
 using Catch::Contains;
 
+using hygear::kPi;
+
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kAlpha = 20 * kPi / 180;
 
 GearPairInput spur_mm(int z1, int z2) {

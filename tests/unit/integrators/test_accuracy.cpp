@@ -30,10 +30,6 @@ NewtonSettings linear_newton() {
   return n;
 }
 
-Vec scalar(double x) {
-  return Vec::Constant(1, x);
-}
-
 struct Scheme {
   std::string name;
   IntegratorParameters p;
@@ -60,9 +56,9 @@ struct DampedForcedSdof {
 // Error sqrt(dx^2 + (dv / wn)^2) at T after N equal steps.
 double sdof_error(const DampedForcedSdof& s, const IntegratorParameters& p, double T, int N) {
   DenseOperator op = sdof(s.m, s.c, s.k);
-  op.set_load([&s](double t) { return scalar(s.F0 * std::sin(s.W * t)); });
+  op.set_load([&s](double t) { return Vec::Constant(1, s.F0 * std::sin(s.W * t)); });
   GeneralizedAlpha ga(p, linear_newton());
-  ga.initialize(op, 0.0, scalar(s.x0), scalar(s.v0));
+  ga.initialize(op, 0.0, Vec::Constant(1, s.x0), Vec::Constant(1, s.v0));
   const double h = T / N;
   for (int n = 0; n < N; ++n) ga.step(op, n * h, h);
   double x = 0, v = 0;
@@ -81,7 +77,8 @@ Eigen::Matrix3d amplification_matrix(const IntegratorParameters& p, double omega
   for (int j = 0; j < 3; ++j) {
     Vec s = Vec::Zero(3);
     s[j] = 1.0;
-    ga.set_state(scalar(s[0]), scalar(s[1] / h), scalar(s[2] / (h * h)));
+    ga.set_state(Vec::Constant(1, s[0]), Vec::Constant(1, s[1] / h),
+                 Vec::Constant(1, s[2] / (h * h)));
     ga.step(op, 0.0, h);
     A(0, j) = ga.u()[0];
     A(1, j) = h * ga.v()[0];
@@ -107,7 +104,7 @@ double mathieu_growth(double W_over_w0, const IntegratorParameters& p) {
   const double W = W_over_w0 * w0;
   op.set_stiffness_factor([=](double t) { return 1 + eps * std::cos(W * t); });
   GeneralizedAlpha ga(p, linear_newton());
-  ga.initialize(op, 0.0, scalar(1.0), scalar(0.0));
+  ga.initialize(op, 0.0, Vec::Constant(1, 1.0), Vec::Constant(1, 0.0));
   double growth = 1.0;
   for (int n = 0; n < 200 * periods; ++n) {
     ga.step(op, n * h, h);
@@ -145,7 +142,7 @@ TEST_CASE("average acceleration reproduces the trapezoidal solution cos(2 n atan
     const double h = wh / w, theta = 2 * std::atan(wh / 2);
     DenseOperator op = sdof(1.0, 0.0, w * w);
     GeneralizedAlpha ga(IntegratorParameters::newmark_average_acceleration(), linear_newton());
-    ga.initialize(op, 0.0, scalar(1.0), scalar(0.0));
+    ga.initialize(op, 0.0, Vec::Constant(1, 1.0), Vec::Constant(1, 0.0));
     for (int n = 1; n <= 200; ++n) {
       ga.step(op, (n - 1) * h, h);
       CAPTURE(wh, n);
@@ -186,7 +183,7 @@ TEST_CASE(
     const double h = 1e6;  // w = 1
     DenseOperator op = sdof(1.0, 0.0, 1.0);
     GeneralizedAlpha ga(c.p, linear_newton());
-    ga.initialize(op, 0.0, scalar(1.0), scalar(0.0));
+    ga.initialize(op, 0.0, Vec::Constant(1, 1.0), Vec::Constant(1, 0.0));
     auto amplitude = [&] {
       return std::sqrt(ga.u()[0] * ga.u()[0] + std::pow(h * ga.v()[0], 2) +
                        std::pow(h * h * ga.a()[0], 2));

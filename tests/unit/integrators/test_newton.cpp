@@ -26,16 +26,12 @@ using hygear::test::sdof;
 
 namespace {
 
-Vec scalar(double x) {
-  return Vec::Constant(1, x);
-}
-
 // m u'' + c u' + k u + kc max(u - g, 0) = F0 sin(W t): a mass on a linear spring that hits a
 // stiffer unilateral spring beyond the gap g.
 DenseOperator contact_oscillator() {
   DenseOperator op = sdof(1.0, 0.05, 1.0);
   op.add_contact(0, 50.0, 0.2);
-  op.set_load([](double t) { return scalar(std::sin(1.3 * t)); });
+  op.set_load([](double t) { return Vec::Constant(1, std::sin(1.3 * t)); });
   return op;
 }
 
@@ -46,7 +42,7 @@ struct Run {
 
 Run run(DenseOperator op, const IntegratorParameters& p, double T, int N) {
   GeneralizedAlpha ga(p);
-  ga.initialize(op, 0.0, scalar(0.0), scalar(0.0));
+  ga.initialize(op, 0.0, Vec::Constant(1, 0.0), Vec::Constant(1, 0.0));
   const double h = T / N;
   Run run;
   for (int n = 0; n < N; ++n) {
@@ -120,7 +116,7 @@ TEST_CASE("linear operators get one Newton matrix per step, nonlinear ones one p
   DenseOperator b = sdof(1.0, 0.0, 1.0);
   b.add_cubic_spring(0, 5.0);
   GeneralizedAlpha ga_nl(IntegratorParameters::hht(-0.1));
-  ga_nl.initialize(b, 0.0, scalar(1.0), scalar(0.0));
+  ga_nl.initialize(b, 0.0, Vec::Constant(1, 1.0), Vec::Constant(1, 0.0));
   b.jacobian_calls = b.solves = 0;
   int iterations = 0;
   for (int n = 0; n < 300; ++n) iterations += ga_nl.step(b, n * 0.01, 0.01).newton_iterations;
@@ -149,7 +145,7 @@ TEST_CASE(
   // iterates differs from the converged one, and Newton still needs only a few iterations.
   DenseOperator stop = sdof(1.0, 0.05, 1.0);
   stop.add_contact(0, 1.0e4, 0.1);
-  stop.set_load([](double t) { return scalar(std::sin(1.3 * t)); });
+  stop.set_load([](double t) { return Vec::Constant(1, std::sin(1.3 * t)); });
   const Run impacts = run(stop, p, 20.0, 1000);
   CAPTURE(impacts.max_iterations, impacts.total_iterations);
   CHECK(impacts.max_iterations <= 4);
@@ -163,7 +159,7 @@ TEST_CASE(
   // u'' + 0.02 u' + u + 5 u^3 = 2 sin(1.5 t): every step is nonlinear.
   DenseOperator duffing = sdof(1.0, 0.02, 1.0);
   duffing.add_cubic_spring(0, 5.0);
-  duffing.set_load([](double t) { return scalar(2.0 * std::sin(1.5 * t)); });
+  duffing.set_load([](double t) { return Vec::Constant(1, 2.0 * std::sin(1.5 * t)); });
   const auto p = IntegratorParameters::hht(-0.05);
   const Run coarse = run(duffing, p, 10.0, 1000);
   const Run fine = run(duffing, p, 10.0, 16000);
@@ -193,7 +189,7 @@ TEST_CASE("a non-finite residual raises a NumericalError naming t and h, leaving
           "[integrators]") {
   NanAfter op(sdof(1.0, 0.1, 100.0), 0.05);
   GeneralizedAlpha ga(IntegratorParameters::generalized_alpha(0.8));
-  ga.initialize(op, 0.0, scalar(0.1), scalar(0.0));
+  ga.initialize(op, 0.0, Vec::Constant(1, 0.1), Vec::Constant(1, 0.0));
   const double h = 0.01;
   // Steps evaluate the balance at t_{n+1-af} = t + (1 - af) h: the step from t = 0.05 is the
   // first to see t > 0.05.
@@ -216,7 +212,7 @@ TEST_CASE("Newton that does not converge raises a NumericalError naming t, h and
   DenseOperator op = contact_oscillator();
   op.jacobian_scale = 3.0;  // wrong Newton matrix: the error shrinks only by 2/3 per iteration
   GeneralizedAlpha ga(IntegratorParameters::generalized_alpha(0.8));
-  ga.initialize(op, 0.0, scalar(0.0), scalar(0.0));
+  ga.initialize(op, 0.0, Vec::Constant(1, 0.0), Vec::Constant(1, 0.0));
   const std::string msg = numerical_error_message(ga, op, 0.01, 10);
   CHECK_THAT(msg, Catch::Contains("Newton did not converge at t = 0 s (h = 0.01 s)"));
   CHECK_THAT(msg, Catch::Contains("after 20 iterations"));

@@ -23,10 +23,6 @@ using hygear::test::sdof;
 
 namespace {
 
-Vec scalar(double x) {
-  return Vec::Constant(1, x);
-}
-
 // A free unit mass u'' = 0 flying at speed 1 into a damped unilateral wall at u = 0 (stiffness
 // 100, damping 1, acting for u > 0 only, like a gear mesh). Starting at u = -0.099 a trapezoidal
 // step of h = 0.1 ends at u = +0.001 in free flight, while with the wall engaged the end point is
@@ -42,7 +38,7 @@ constexpr double kImpactH = 0.1, kImpactU0 = -0.099;
 
 GeneralizedAlpha impact_integrator(DenseOperator& op) {
   GeneralizedAlpha ga(IntegratorParameters::newmark_average_acceleration());
-  ga.initialize(op, 0.0, scalar(kImpactU0), scalar(1.0));
+  ga.initialize(op, 0.0, Vec::Constant(1, kImpactU0), Vec::Constant(1, 1.0));
   return ga;
 }
 
@@ -77,15 +73,15 @@ TEST_CASE("advance() takes a converging step exactly as step()", "[integrators][
   auto make = [] {
     DenseOperator op = sdof(1.0, 0.05, 1.0);
     op.add_contact(0, 50.0, 0.2, 0.3);
-    op.set_load([](double t) { return scalar(std::sin(1.3 * t)); });
+    op.set_load([](double t) { return Vec::Constant(1, std::sin(1.3 * t)); });
     return op;
   };
   DenseOperator op_a = make(), op_b = make();
   for (const IntegratorParameters& p : {IntegratorParameters::newmark_average_acceleration(),
                                         IntegratorParameters::generalized_alpha(0.8)}) {
     GeneralizedAlpha a(p), b(p);
-    a.initialize(op_a, 0.0, scalar(0.0), scalar(0.0));
-    b.initialize(op_b, 0.0, scalar(0.0), scalar(0.0));
+    a.initialize(op_a, 0.0, Vec::Constant(1, 0.0), Vec::Constant(1, 0.0));
+    b.initialize(op_b, 0.0, Vec::Constant(1, 0.0), Vec::Constant(1, 0.0));
     const double h = 0.05;
     for (int n = 0; n < 400; ++n) {
       const StepReport ra = a.step(op_a, n * h, h);
@@ -104,7 +100,7 @@ TEST_CASE("a step that fails down to the finest substep throws and keeps the sta
           "[integrators][subdivision]") {
   DenseOperator op = sdof(1.0, 0.1, 4.0);
   GeneralizedAlpha ga(IntegratorParameters::generalized_alpha(0.9));
-  ga.initialize(op, 0.0, scalar(0.5), scalar(-0.2));
+  ga.initialize(op, 0.0, Vec::Constant(1, 0.5), Vec::Constant(1, -0.2));
   const Vec u0 = ga.u(), v0 = ga.v(), a0 = ga.a();
   op.jacobian_scale = std::numeric_limits<double>::quiet_NaN();  // every correction is NaN
   const int solves_before = op.solves;
@@ -131,7 +127,7 @@ TEST_CASE("a failure in the second half is restored to the start of the full ste
   DenseOperator op = sdof(1.0, 0.0, 0.0);
   op.add_contact(0, 1e4, 0.0, 1e3);
   GeneralizedAlpha ga(IntegratorParameters::newmark_average_acceleration());
-  ga.initialize(op, 0.0, scalar(-0.0999), scalar(1.0));
+  ga.initialize(op, 0.0, Vec::Constant(1, -0.0999), Vec::Constant(1, 1.0));
   CHECK_THROWS_WITH(ga.advance(op, 0.0, 0.1, 1),
                     Catch::Contains("Newton did not converge") && Catch::Contains("h / 2"));
   CHECK(ga.u()[0] == -0.0999);

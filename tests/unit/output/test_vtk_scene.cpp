@@ -44,6 +44,7 @@ using namespace hygear::output;
 using hygear::test::cell_faces;
 using hygear::test::cell_points;
 using hygear::test::point;
+using hygear::test::read_vtp;
 using hygear::test::TempFolder;
 
 namespace {
@@ -77,14 +78,6 @@ std::vector<MeshValues> scene_mesh_values() {
   const Vec3 n0(std::sin(alpha) * std::cos(beta), std::cos(alpha) * std::cos(beta),
                 -std::sin(beta));
   return {{5e4, n0}, {2e4, Vec3(-std::sin(alpha), std::cos(alpha), 0)}};
-}
-
-vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& file) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  REQUIRE(reader->GetErrorCode() == 0);
-  return reader->GetOutput();
 }
 
 double value(vtkPolyData* pd, const char* name, vtkIdType cell) {

@@ -46,6 +46,7 @@ using hygear::output::MeshValues;
 using hygear::output::VtkSeries;
 using hygear::test::cell_points;
 using hygear::test::point;
+using hygear::test::read_vtp;
 using hygear::test::TempFolder;
 
 namespace {
@@ -96,16 +97,6 @@ std::vector<MeshValues> forces(int step) {
   const double a = 0.2 * step;
   return {{1000.0 + 10 * step, Vec3(std::cos(a), std::sin(a), 0)},
           {-250.5 * (step + 1), Vec3(0.6, 0.0, -0.8)}};
-}
-
-vtkSmartPointer<vtkPolyData> read_vtp(const fs::path& file) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  REQUIRE(reader->GetErrorCode() == 0);
-  vtkSmartPointer<vtkPolyData> pd = reader->GetOutput();
-  REQUIRE(pd != nullptr);
-  return pd;
 }
 
 vtkDataArray* array(vtkFieldData* data, const char* name, int components) {
