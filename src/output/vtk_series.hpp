@@ -4,8 +4,9 @@
 // (vtk_outline.hpp) extruded across its face width about its centre plane, placed at its
 // nominal centre and moved by its displacement; each mesh a segment of its line of action
 // through its pitch point at the mid face plane, carrying its force; each shaft a polyline
-// through its bodies' centres. The data set and the writer are built once and updated in place
-// every step; the .pvd grows by one entry a step and is valid XML after each (pvd_collection).
+// through its bodies' centres. The scene is serialised by VTK's writer once; a step rewrites
+// the changing values in that file image (vtk_file_image.hpp) and writes it; the .pvd grows by
+// one entry a step and is valid XML after each (pvd_collection).
 // With FE rings, a step is a .vtm multiblock: block "bodies" (the .vtp above) and one block
 // per ring, an UnstructuredGrid of the rim (a quad per beam element across the rim's depth),
 // drawn by the same convention as the bodies: nominal geometry + scale x displacement_m, the
