@@ -156,4 +156,4 @@ analyses:
     duration: 1.0                            # [assumed] 27 planet mesh periods (26.9 Hz)
     skip: 0.3                                # [assumed] start-up left out of the statistics
     output_stride: 4                         # time series every 4th step (statistics: all)
-    vtk: {stride: 800, scale: 20}            # ParaView series (doc/paraview.md): 20 steps, ~2 MB
+    vtk: {stride: 800, scale: 20}            # ParaView series (doc/paraview.md): 20 steps, ~2.7 MB
