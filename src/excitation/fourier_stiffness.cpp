@@ -13,8 +13,6 @@ namespace hygear::excitation {
 
 namespace {
 
-constexpr std::size_t kMaxHarmonics = kMaxStiffnessHarmonics;
-
 class FourierStiffness final : public MeshStiffness {
  public:
   FourierStiffness(double mean, std::vector<double> a, std::vector<double> b)
@@ -84,9 +82,10 @@ std::unique_ptr<MeshStiffness> fourier_stiffness(double mean, std::vector<double
   why << std::setprecision(6);
   if (!(mean > 0) || !std::isfinite(mean))
     why << "mean mesh stiffness must be positive and finite (got " << mean << " N/m)";
-  else if (cos_terms.size() > kMaxHarmonics || sin_terms.size() > kMaxHarmonics)
-    why << "at most " << kMaxHarmonics << " harmonics (got " << cos_terms.size() << " cos and "
-        << sin_terms.size() << " sin terms)";
+  else if (std::max(cos_terms.size(), sin_terms.size()) >
+           static_cast<std::size_t>(kMaxStiffnessHarmonics))
+    why << "at most " << kMaxStiffnessHarmonics << " harmonics (got " << cos_terms.size()
+        << " cos and " << sin_terms.size() << " sin terms)";
   for (std::size_t j = 0; why.str().empty() && j < cos_terms.size(); ++j)
     if (!std::isfinite(cos_terms[j]))
       why << "cos coefficient of harmonic " << j + 1 << " is not finite (got " << cos_terms[j]

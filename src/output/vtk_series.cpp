@@ -265,14 +265,16 @@ void VtkSeries::Impl::build() {
   std::vector<std::vector<std::vector<long long>>> extruded;
   for (std::size_t b = 0; b < bodies.size(); ++b)
     extruded.push_back(extrusion_cells(static_cast<long long>(outlines[b].size()), body_first[b]));
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t b = 0; b < bodies.size(); ++b)
-      for (std::size_t c = pass == 0 ? 0 : 2; c < (pass == 0 ? 2u : 3u); ++c) {
-        const std::vector<vtkIdType> ids(extruded[b][c].begin(), extruded[b][c].end());
-        (pass == 0 ? polys : strips)
-            ->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-        add_cell(0, static_cast<int>(b), -1, -1, c == 0 ? -1 : c == 1 ? 1 : 0, bodies[b].name);
-      }
+  auto insert = [](vtkCellArray* to, const std::vector<long long>& cell) {
+    const std::vector<vtkIdType> ids(cell.begin(), cell.end());
+    to->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  };
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    insert(polys, extruded[b][0]), add_cell(0, static_cast<int>(b), -1, -1, -1, bodies[b].name);
+    insert(polys, extruded[b][1]), add_cell(0, static_cast<int>(b), -1, -1, 1, bodies[b].name);
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    insert(strips, extruded[b][2]), add_cell(0, static_cast<int>(b), -1, -1, 0, bodies[b].name);
   const vtkIdType n_lines = nm + static_cast<vtkIdType>(shafts.size());
   const vtkIdType n_bodies = static_cast<vtkIdType>(bodies.size());
   const vtkIdType n_cells = n_lines + 3 * n_bodies;
