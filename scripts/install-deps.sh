@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Install every Debian 12 package HyGear needs to build, test and post-process.
 # Idempotent: packages already present are left alone. Run as root (or with sudo).
-#   HYGEAR_WITH_PETSC=1 scripts/install-deps.sh   also installs PETSc (optional backend)
+#   HYGEAR_WITH_PETSC=0 scripts/install-deps.sh   skips PETSc, SLEPc and OpenMPI (the
+#                                                 build then uses SuiteSparse only)
 set -euo pipefail
 
 packages=(
@@ -26,8 +27,12 @@ packages=(
   time                   # tests/benchmarks/bench_plane_stress_rim.sh (peak memory)
   xvfb                   # X server for the unpacked pvpython (scripts/get-paraview.sh)
 )
-if [[ "${HYGEAR_WITH_PETSC:-0}" == "1" ]]; then
-  packages+=(petsc-dev)
+if [[ "${HYGEAR_WITH_PETSC:-1}" != "0" ]]; then
+  packages+=(
+    libpetsc-real3.18-dev  # --solver petsc: MUMPS, GAMG/hypre, MPIAIJ (PETSc 3.18.5)
+    libslepc-real3.18-dev  # hygear modal --solver petsc: SLEPc shift-invert
+    openmpi-bin            # mpirun for distributed runs and sweep --mpi
+  )
 fi
 
 missing=()

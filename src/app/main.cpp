@@ -7,6 +7,8 @@
 
 #include "app/commands.hpp"
 #include "core/text.hpp"
+#include "linsolve/sparse_solver.hpp"
+#include "parallel/mpi_session.hpp"
 
 int main(int argc, char** argv) {
   using hygear::app::Command;
@@ -81,7 +83,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(4, 100000))
         ->excludes(dt);
     sub->add_option("--solver", opt.transient.solver, "sparse solver")
-        ->check(CLI::IsMember({"cholmod", "umfpack", "klu", "eigen"}));
+        ->check(CLI::IsMember(hygear::linsolve::solver_names()));
     sub->add_option("--strategy", opt.transient.strategy,
                     "Newton matrix: auto (default: dense up to 200 DOFs, low-rank above), dense, "
                     "refactor (sparse, every step) or low-rank (constant part factored once, "
@@ -158,5 +160,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (!ring.empty()) opt.overrides.push_back("model.ring=" + ring);
-  return hygear::app::run_command(command, opt);
+  const int code = hygear::app::run_command(command, opt);
+  hygear::parallel::finish_mpi();  // PETSc and MPI, when a command started them
+  return code;
 }

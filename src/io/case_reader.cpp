@@ -7,6 +7,7 @@
 #include "io/case_builder.hpp"
 #include "io/input_checks.hpp"
 #include "io/input_file.hpp"
+#include "linsolve/sparse_solver.hpp"
 
 namespace hygear::io {
 
@@ -53,13 +54,13 @@ void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
     a.statics.revolution_steps = st->integer("revolution_steps", 72, 0, 100000);
     a.statics.revolutions = st->integer("revolutions", 1, 1, 1000);
     a.statics.contact_loss = st->boolean("contact_loss", true);
-    a.statics.solver = st->choice("solver", "cholmod", {"cholmod", "umfpack", "klu", "eigen"});
+    a.statics.solver = st->choice("solver", "cholmod", linsolve::solver_names());
     st->done();
   }
   if (auto mo = an->map("modal")) {
     a.modal.count = mo->integer("count", 0, 0, 1000000);
     a.modal.method = mo->choice("method", "auto", {"auto", "dense", "shift-invert"});
-    a.modal.solver = mo->choice("solver", "cholmod", {"cholmod", "umfpack", "klu", "eigen"});
+    a.modal.solver = mo->choice("solver", "cholmod", linsolve::solver_names());
     check_modal_count(*mo, a.modal, model);
     mo->done();
   }
@@ -73,7 +74,7 @@ void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
     t.integrator = tr->choice("integrator", "newmark", {"newmark", "hht", "generalized-alpha"});
     t.rho_inf = tr->bounded("rho_inf", 0.9, 0.0, 1.0, "-");
     check_integrator(*tr, t);
-    t.solver = tr->choice("solver", "cholmod", {"cholmod", "umfpack", "klu", "eigen"});
+    t.solver = tr->choice("solver", "cholmod", linsolve::solver_names());
     t.strategy = tr->choice("strategy", "auto", {"auto", "dense", "refactor", "low-rank"});
     t.contact_loss = tr->boolean("contact_loss", true);
     t.initial = tr->choice("initial", "static", {"static", "rest", "sun-position"});

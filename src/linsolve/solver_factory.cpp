@@ -1,4 +1,5 @@
 // make_solver / solver_names: the single place that maps backend names to classes.
+// "petsc" exists only in builds with PETSc (HYGEAR_WITH_PETSC).
 #include <stdexcept>
 
 #include "linsolve/cholmod_solver.hpp"
@@ -6,11 +7,18 @@
 #include "linsolve/klu_solver.hpp"
 #include "linsolve/sparse_solver.hpp"
 #include "linsolve/umfpack_solver.hpp"
+#if HYGEAR_HAVE_PETSC
+#include "linsolve/petsc/petsc_solver.hpp"
+#endif
 
 namespace hygear::linsolve {
 
 std::vector<std::string> solver_names() {
+#if HYGEAR_HAVE_PETSC
+  return {"cholmod", "umfpack", "klu", "eigen", "petsc"};
+#else
   return {"cholmod", "umfpack", "klu", "eigen"};
+#endif
 }
 
 std::unique_ptr<SparseSolver> make_solver(const std::string& name) {
@@ -18,6 +26,14 @@ std::unique_ptr<SparseSolver> make_solver(const std::string& name) {
   if (name == "umfpack") return std::make_unique<UmfpackSolver>();
   if (name == "klu") return std::make_unique<KluSolver>();
   if (name == "eigen") return std::make_unique<EigenLuSolver>();
+#if HYGEAR_HAVE_PETSC
+  if (name == "petsc") return std::make_unique<PetscSolver>();
+#else
+  if (name == "petsc")
+    throw std::invalid_argument(
+        "linear solver 'petsc' is not in this build (HYGEAR_WITH_PETSC=OFF); install PETSc "
+        "(scripts/install-deps.sh) and rebuild");
+#endif
   std::string valid;
   for (const auto& n : solver_names()) valid += (valid.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown linear solver '" + name + "' (valid: " + valid + ")");

@@ -1,5 +1,6 @@
 #pragma once
-// One interface for the sparse direct solvers (CHOLMOD, UMFPACK, KLU, Eigen fallback).
+// One interface for the sparse solvers (CHOLMOD, UMFPACK, KLU, Eigen fallback, and PETSc in
+// builds with it: MUMPS by default, any KSP/PC by PETSc options).
 // Modelled on Eigen's concept: analyze_pattern once per sparsity pattern, factorize whenever
 // the values change, solve many times. Backends only factorize and solve; the caller
 // (integrator, eigen solver) decides when to refactorize.
@@ -14,7 +15,7 @@ namespace hygear::linsolve {
 class SparseSolver {
  public:
   virtual ~SparseSolver() = default;
-  /// Backend name as accepted by make_solver ("cholmod", "umfpack", "klu", "eigen").
+  /// Backend name as accepted by make_solver ("cholmod", "umfpack", "klu", "eigen", "petsc").
   virtual std::string name() const = 0;
   /// True when the backend needs a symmetric positive definite matrix (CHOLMOD).
   virtual bool requires_spd() const = 0;

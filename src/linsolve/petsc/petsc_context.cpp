@@ -1,0 +1,39 @@
+#include "linsolve/petsc/petsc_context.hpp"
+
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "parallel/mpi_session.hpp"
+
+namespace hygear::linsolve::petsc {
+
+void initialize() {
+  PetscBool started = PETSC_FALSE;
+  PetscInitialized(&started);
+  if (started) return;
+  // PetscInitializeNoArguments reads PETSC_OPTIONS (and ~/.petscrc); HyGear's own command line
+  // is not PETSc's. MPI_Init happens here unless parallel::start_mpi() ran first.
+  if (PetscInitializeNoArguments() != 0) throw std::runtime_error("PETSc: PetscInitialize failed");
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);  // codes, not printed tracebacks
+  parallel::at_finish([] {
+    PetscBool finalized = PETSC_FALSE;
+    PetscFinalized(&finalized);
+    if (!finalized) PetscFinalize();
+  });
+}
+
+void add_options(const std::string& options) {
+  initialize();
+  if (PetscOptionsInsertString(nullptr, options.c_str()) != 0)
+    throw std::invalid_argument("PETSc rejects the options '" + options + "'");
+}
+
+void check(PetscErrorCode code, const std::string& who, const char* what) {
+  if (code == 0) return;
+  const char* text = nullptr;
+  PetscErrorMessage(code, &text, nullptr);
+  throw NumericalError(who + ": " + what + " failed: " + (text ? text : "PETSc error") +
+                       " (PETSc error " + std::to_string(static_cast<int>(code)) + ")");
+}
+
+}  // namespace hygear::linsolve::petsc
