@@ -170,8 +170,18 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   const int n = dofs.size();
   const std::size_t nm = model.meshes.size();
 
+  // Failures before the loop name their phase: the first step has not started.
+  const auto before_step_1 = [](const char* phase, const NumericalError& e) {
+    return NumericalError(std::string("transient: ") + phase +
+                          " (t = 0 s, before step 1): " + e.what());
+  };
   StaticState st;
-  const Vec u0 = initial_displacement(system, op, s, &st);
+  Vec u0;
+  try {
+    u0 = initial_displacement(system, op, s, &st);
+  } catch (const NumericalError& e) {
+    throw before_step_1("the initial state, a static equilibrium", e);
+  }
   // Static mesh forces for the dynamic load factors (eq 28): each mesh's own, so that a planet
   // mesh's factor is dynamic only; the planet meshes' mesh load factor divides by their type's
   // mean instead (dynamics and load sharing together, as the paper's eq 28 did for them).
@@ -187,7 +197,11 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
   NewtonSettings newton;
   newton.linear = !s.contact_loss;
   GeneralizedAlpha integ(IntegratorParameters::from_name(s.integrator, s.rho_inf), newton);
-  integ.initialize(op, 0.0, u0, Vec::Zero(n));
+  try {
+    integ.initialize(op, 0.0, u0, Vec::Zero(n));
+  } catch (const NumericalError& e) {
+    throw before_step_1("the initial acceleration", e);
+  }
 
   // Outputs.
   std::vector<std::string> header = {"time_s"};

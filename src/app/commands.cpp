@@ -18,8 +18,10 @@
 #include "core/log.hpp"
 #include "core/text.hpp"
 #include "io/case_reader.hpp"
+#include "linsolve/sparse_solver.hpp"
 #include "output/json_file.hpp"
 #include "output/output_folder.hpp"
+#include "parallel/mpi_session.hpp"
 
 namespace hygear::app {
 
@@ -351,12 +353,24 @@ std::vector<std::string> transient_arguments(const TransientOptions& to) {
   }
   if (to.vtk_stride >= 0) a.insert(a.end(), {"--vtk-stride", std::to_string(to.vtk_stride)});
   if (!to.solver.empty()) a.insert(a.end(), {"--solver", to.solver});
+  if (!to.petsc_options.empty()) a.insert(a.end(), {"--petsc-options", to.petsc_options});
   if (!to.strategy.empty()) a.insert(a.end(), {"--strategy", to.strategy});
   return a;
 }
 
 int run_command(Command command, const CommonOptions& opt) {
   try {
+    if (command != Command::Sweep && parallel::launched_size() > 1)
+      throw InputError("command line", 0, "mpirun -np",
+                       "a single hygear run is not distributed over MPI ranks yet: every rank "
+                       "would compute and write the whole model; start it with one rank (or "
+                       "none), or spread a sweep's points over ranks with `hygear sweep --mpi`");
+    if (!opt.transient.petsc_options.empty() && command != Command::Sweep)
+      try {  // sweeps pass them on to their points
+        linsolve::set_petsc_options(opt.transient.petsc_options);
+      } catch (const std::invalid_argument& e) {
+        throw InputError("command line", 0, "--petsc-options", e.what());
+      }
     if (command == Command::Sweep) return run_sweep(opt);
     return execute(command, opt);
   } catch (const InputError& e) {

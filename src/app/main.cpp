@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
         ->excludes(dt);
     sub->add_option("--solver", opt.transient.solver, "sparse solver")
         ->check(CLI::IsMember(hygear::linsolve::solver_names()));
+    sub->add_option("--petsc-options", opt.transient.petsc_options,
+                    "PETSc options for --solver petsc, quoted as one word, e.g. '-ksp_type cg "
+                    "-pc_type gamg' or '-log_view' (added to PETSC_OPTIONS; default: MUMPS LU)");
     sub->add_option("--strategy", opt.transient.strategy,
                     "Newton matrix: auto (default: dense up to 200 DOFs, low-rank above), dense, "
                     "refactor (sparse, every step) or low-rank (constant part factored once, "

@@ -8,6 +8,7 @@
 #include "linsolve/sparse_solver.hpp"
 #include "linsolve/umfpack_solver.hpp"
 #if HYGEAR_HAVE_PETSC
+#include "linsolve/petsc/petsc_context.hpp"
 #include "linsolve/petsc/petsc_solver.hpp"
 #endif
 
@@ -18,6 +19,16 @@ std::vector<std::string> solver_names() {
   return {"cholmod", "umfpack", "klu", "eigen", "petsc"};
 #else
   return {"cholmod", "umfpack", "klu", "eigen"};
+#endif
+}
+
+void set_petsc_options(const std::string& options) {
+#if HYGEAR_HAVE_PETSC
+  petsc::add_options(options);
+#else
+  throw std::invalid_argument(
+      "this build has no PETSc (HYGEAR_WITH_PETSC=OFF), so '" + options +
+      "' cannot apply; install PETSc (scripts/install-deps.sh) and rebuild");
 #endif
 }
 

@@ -42,6 +42,11 @@ class SparseSolver {
 /// The backend names make_solver accepts, in order of preference.
 std::vector<std::string> solver_names();
 
+/// Adds PETSc options ("-ksp_type cg -pc_type gamg", "-log_view") for the petsc backend, as
+/// PETSC_OPTIONS would; they apply to every petsc solver created afterwards. Throws
+/// std::invalid_argument when PETSc rejects them or the build has no PETSc.
+void set_petsc_options(const std::string& options);
+
 /// Creates a backend by name; throws std::invalid_argument listing the valid names otherwise.
 std::unique_ptr<SparseSolver> make_solver(const std::string& name);
 

@@ -30,6 +30,15 @@ bool launched_by_mpi() {
   return false;
 }
 
+int launched_size() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* text = std::getenv(var)) {
+      const int n = std::atoi(text);
+      if (n > 0) return n;
+    }
+  return 1;
+}
+
 #if HYGEAR_HAVE_MPI
 
 void start_mpi() {

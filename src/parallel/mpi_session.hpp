@@ -14,6 +14,10 @@ bool built_with_mpi();
 /// count: it sets the launcher's environment (OMPI_COMM_WORLD_SIZE, PMI_SIZE, PMIX_RANK).
 bool launched_by_mpi();
 
+/// The rank count the launcher announced (OMPI_COMM_WORLD_SIZE, PMI_SIZE), before MPI starts;
+/// 1 when not launched by MPI.
+int launched_size();
+
 /// Starts MPI once (MPI_Init_thread, funnelled: only the main thread calls MPI). Does nothing
 /// when it runs already (PETSc may have started it). Throws std::runtime_error when built
 /// without MPI.

@@ -42,6 +42,7 @@ struct PetscSolver::Impl {
   KSP ksp = nullptr;
   ::Vec b = nullptr, x = nullptr;  ///< array-less vectors: the caller's arrays are placed in
   bool direct = true;              ///< KSPPREONLY with a factorisation (else iterative)
+  std::string prefix;              ///< PETSc options prefix
 
   ~Impl() { destroy(); }
   void destroy_ksp() {
@@ -55,8 +56,9 @@ struct PetscSolver::Impl {
   }
 };
 
-PetscSolver::PetscSolver() : impl_(std::make_unique<Impl>()) {
+PetscSolver::PetscSolver(std::string options_prefix) : impl_(std::make_unique<Impl>()) {
   petsc::initialize();
+  impl_->prefix = std::move(options_prefix);
 }
 PetscSolver::~PetscSolver() = default;
 
@@ -87,11 +89,13 @@ void PetscSolver::do_analyze(const SpMat& A) {
 
 void PetscSolver::do_factorize(const SpMat& A) {
   Impl& m = *impl_;
+  // Values written through MatSeqAIJGetArray/RestoreArray: PETSc then knows they changed and
+  // the PC refactors (reusing MUMPS's symbolic analysis, the pattern being the same).
+  PetscScalar* values = nullptr;
+  petsc::check(MatSeqAIJGetArray(m.matrix, &values), name(), "MatSeqAIJGetArray");
   const auto nnz = static_cast<std::size_t>(A.nonZeros());
-  for (std::size_t k = 0; k < nnz; ++k) m.val[m.csr_of[k]] = A.valuePtr()[k];
-  // The values changed in place under PETSc: bump the object's state so the PC refactors.
-  petsc::check(PetscObjectStateIncrease(reinterpret_cast<PetscObject>(m.matrix)), name(),
-               "PetscObjectStateIncrease");
+  for (std::size_t k = 0; k < nnz; ++k) values[m.csr_of[k]] = A.valuePtr()[k];
+  petsc::check(MatSeqAIJRestoreArray(m.matrix, &values), name(), "MatSeqAIJRestoreArray");
   if (!m.ksp) {
     petsc::check(KSPCreate(PETSC_COMM_SELF, &m.ksp), name(), "KSPCreate");
     petsc::check(KSPSetType(m.ksp, KSPPREONLY), name(), "KSPSetType");
@@ -100,6 +104,8 @@ void PetscSolver::do_factorize(const SpMat& A) {
     petsc::check(PCSetType(pc, PCLU), name(), "PCSetType");
     petsc::check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), name(), "PCFactorSetMatSolverType");
     petsc::check(KSPSetOperators(m.ksp, m.matrix, m.matrix), name(), "KSPSetOperators");
+    if (!m.prefix.empty())
+      petsc::check(KSPSetOptionsPrefix(m.ksp, m.prefix.c_str()), name(), "KSPSetOptionsPrefix");
     petsc::check(KSPSetFromOptions(m.ksp), name(), "KSPSetFromOptions");  // -ksp_type, -pc_type
     PCType type = nullptr;
     petsc::check(PCGetType(pc, &type), name(), "PCGetType");

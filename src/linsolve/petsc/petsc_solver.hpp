@@ -6,6 +6,7 @@
 // `-ksp_type cg -pc_type gamg` (then "factorize" sets the preconditioner up and each solve
 // iterates; a KSP that does not converge is a NumericalError).
 #include <memory>
+#include <string>
 
 #include "linsolve/solver_base.hpp"
 
@@ -13,7 +14,9 @@ namespace hygear::linsolve {
 
 class PetscSolver final : public SolverBase {
  public:
-  PetscSolver();
+  /// options_prefix: this solver reads its PETSc options with this prefix ("ring_" reads
+  /// -ring_ksp_type ...); make_solver("petsc") uses none.
+  explicit PetscSolver(std::string options_prefix = "");
   ~PetscSolver() override;
   PetscSolver(const PetscSolver&) = delete;
   PetscSolver& operator=(const PetscSolver&) = delete;

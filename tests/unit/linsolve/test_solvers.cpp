@@ -70,9 +70,12 @@ double relative_residual(const SpMat& A, const Vec& x, const Vec& b) {
 
 }  // namespace
 
-TEST_CASE("solver_names lists the four backends and make_solver creates each", "[linsolve]") {
+TEST_CASE("solver_names lists the backends of this build and make_solver creates each",
+          "[linsolve]") {
   const auto names = solver_names();
-  REQUIRE(names == std::vector<std::string>{"cholmod", "umfpack", "klu", "eigen"});
+  std::vector<std::string> expected{"cholmod", "umfpack", "klu", "eigen"};
+  if (HYGEAR_HAVE_PETSC) expected.push_back("petsc");
+  REQUIRE(names == expected);
   for (const auto& name : names) {
     auto s = make_solver(name);
     CHECK(s->name() == name);
@@ -83,6 +86,8 @@ TEST_CASE("solver_names lists the four backends and make_solver creates each", "
 }
 
 TEST_CASE("make_solver rejects an unknown name and lists the valid ones", "[linsolve]") {
+  if (!HYGEAR_HAVE_PETSC)
+    CHECK_THROWS_WITH(make_solver("petsc"), Catch::Contains("HYGEAR_WITH_PETSC"));
   REQUIRE_THROWS_AS(make_solver("nope"), std::invalid_argument);
   try {
     make_solver("nope");
