@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "analyses/bearing_force.hpp"
+#include "assembly/rigid_body_modes.hpp"
 #include "assembly/shared_pattern.hpp"
 #include "core/errors.hpp"
 
@@ -151,6 +152,9 @@ GearOperator::GearOperator(const GearSystem& system, GearOperatorOptions options
   newton_ = std::make_unique<linsolve::NewtonMatrix>(
       on_pattern ? M : Mp, on_pattern ? C0 : Cp, on_pattern ? K0 : Kp, std::move(support), strategy,
       options_.solver, !model.options.carrier_frame_terms);
+  if (options_.solver == "petsc")  // its Krylov solvers' multigrid (doc/petsc.md)
+    newton_->set_near_null_space(rigid_body_modes(model, system.dofs()),
+                                 node_block_size(model, system.dofs()));
 }
 
 GearOperator::~GearOperator() = default;

@@ -5,6 +5,7 @@
 
 #include "analyses/bearing_force.hpp"
 #include "analyses/ring_results.hpp"
+#include "assembly/rigid_body_modes.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
 #include "linsolve/sparse_solver.hpp"
@@ -66,6 +67,9 @@ StaticSolver::StaticSolver(const GearSystem& system, const StaticSettings& setti
   }
   as.assemble(els, constant_, nullptr);
   solver_->sparse = linsolve::make_solver(settings.solver);
+  if (settings.solver == "petsc")  // its Krylov solvers' multigrid (doc/petsc.md)
+    solver_->sparse->set_near_null_space(rigid_body_modes(model, system.dofs()),
+                                         node_block_size(model, system.dofs()));
 }
 
 StaticSolver::~StaticSolver() = default;

@@ -11,7 +11,9 @@ struct TransientOptions {
   double duration = 0, revolutions = 0, dt = 0;
   int steps_per_mesh_period = 0;
   std::string solver;
-  std::string petsc_options;  ///< PETSc options for --solver petsc ("-ksp_type cg ..."); "" = none
+  /// PETSc options for the petsc solver ("-ksp_type cg ..."; every solving command takes them,
+  /// kept here so that a sweep passes them on to its points); "" = none
+  std::string petsc_options;
   std::string strategy;
   double skip = -1;           ///< start-up left out of the statistics [s]; < 0 = keep
   int vtk_stride = -1;        ///< VTK every n-th step (0 = none); < 0 = keep

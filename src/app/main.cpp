@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
                       : cmd == Command::Campbell
                           ? "output folder (default results/<case name>-campbell)"
                           : "output folder (default results/<case name>)");
+    if (writes && cmd != Command::Export)  // every command that solves
+      sub->add_option("--petsc-options", opt.transient.petsc_options,
+                      "PETSc options for the petsc solver (--solver petsc, or a case's "
+                      "solver: petsc), quoted as one word, e.g. '-ksp_type cg -pc_type gamg' "
+                      "or '-log_view' (added to PETSC_OPTIONS; default: MUMPS LU)");
     sub->callback([&command, cmd] { command = cmd; });
     return sub;
   };
@@ -84,9 +89,6 @@ int main(int argc, char** argv) {
         ->excludes(dt);
     sub->add_option("--solver", opt.transient.solver, "sparse solver")
         ->check(CLI::IsMember(hygear::linsolve::solver_names()));
-    sub->add_option("--petsc-options", opt.transient.petsc_options,
-                    "PETSc options for --solver petsc, quoted as one word, e.g. '-ksp_type cg "
-                    "-pc_type gamg' or '-log_view' (added to PETSC_OPTIONS; default: MUMPS LU)");
     sub->add_option("--strategy", opt.transient.strategy,
                     "Newton matrix: auto (default: dense up to 200 DOFs, low-rank above), dense, "
                     "refactor (sparse, every step) or low-rank (constant part factored once, "

@@ -82,6 +82,12 @@ NewtonMatrix::NewtonMatrix(const SpMat& M, const SpMat& C0, const SpMat& K0,
 
 NewtonMatrix::~NewtonMatrix() = default;
 
+void NewtonMatrix::set_near_null_space(Mat modes, int block_size) {
+  near_null_ = std::move(modes);
+  near_null_block_ = block_size;
+  if (solver_) solver_->set_near_null_space(near_null_, near_null_block_);
+}
+
 int NewtonMatrix::update_rank() const {
   return strategy_ == Strategy::LowRank && current_ ? current_->update->rank() : 0;
 }
@@ -104,6 +110,7 @@ NewtonMatrix::Base& NewtonMatrix::base_for(double m, double c, double k) {
   if (strategy_ == Strategy::Dense) b->J0_dense = Mat(b->J0);
   if (strategy_ == Strategy::LowRank) {
     b->solver = make_solver(solver_name_);
+    if (near_null_.size() > 0) b->solver->set_near_null_space(near_null_, near_null_block_);
     try {
       b->solver->analyze_pattern(b->J0);
       b->solver->factorize(b->J0);

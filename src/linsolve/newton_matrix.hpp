@@ -50,6 +50,10 @@ class NewtonMatrix {
   Strategy strategy() const { return strategy_; }
   int size() const { return n_; }
 
+  /// The near-null space hint for the sparse solvers this matrix creates
+  /// (SparseSolver::set_near_null_space); call before the first factor().
+  void set_near_null_space(Mat modes, int block_size);
+
   /// Starts J = J0(m, c, k).
   void begin(double m, double c, double k);
   /// J += alpha g g^T over dofs; slots: positions in the pattern's value array of the
@@ -75,6 +79,8 @@ class NewtonMatrix {
   int n_;
   Strategy strategy_;
   std::string solver_name_;
+  Mat near_null_;  ///< hint for the sparse solvers (empty: none)
+  int near_null_block_ = 1;
   bool symmetric_;
   std::vector<int> support_;
   SpMat M_, C0_, K0_;

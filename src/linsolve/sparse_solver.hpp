@@ -31,6 +31,13 @@ class SparseSolver {
   /// The same into x (resized to b's size; must not alias b). Backends reuse their workspaces,
   /// so a time loop's solves do not allocate once x has its size.
   virtual void solve(const Vec& b, Vec& x) const = 0;
+  /// Optional hint for iterative backends with algebraic multigrid: the columns of `modes`
+  /// (n x k) span the operator's near-null space (for elasticity the rigid-body motions,
+  /// assembly/rigid_body_modes.hpp); block_size > 1 groups consecutive unknowns into nodes.
+  /// Call before analyze_pattern. Direct backends ignore it.
+  virtual void set_near_null_space(const Mat& modes, int block_size) {
+    (void)modes, (void)block_size;
+  }
   /// Number of numeric factorizations done so far (for refactorisation policies and benchmarks).
   /// Only successful factorizations are counted.
   virtual int factorizations() const = 0;

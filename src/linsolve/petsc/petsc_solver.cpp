@@ -2,6 +2,8 @@
 
 #include <petscksp.h>
 
+#include <Eigen/QR>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,8 @@ struct PetscSolver::Impl {
   ::Vec b = nullptr, x = nullptr;  ///< array-less vectors: the caller's arrays are placed in
   bool direct = true;              ///< KSPPREONLY with a factorisation (else iterative)
   std::string prefix;              ///< PETSc options prefix
+  hygear::Mat near_null;           ///< orthonormal columns, or empty
+  int block_size = 1;
 
   ~Impl() { destroy(); }
   void destroy_ksp() {
@@ -61,6 +65,13 @@ PetscSolver::PetscSolver(std::string options_prefix) : impl_(std::make_unique<Im
   impl_->prefix = std::move(options_prefix);
 }
 PetscSolver::~PetscSolver() = default;
+
+void PetscSolver::set_near_null_space(const Mat& modes, int block_size) {
+  // MatNullSpaceCreate wants orthonormal vectors: the thin Q of a QR factorisation.
+  const Eigen::HouseholderQR<Mat> qr(modes);
+  impl_->near_null = qr.householderQ() * Mat::Identity(modes.rows(), modes.cols());
+  impl_->block_size = std::max(1, block_size);
+}
 
 void PetscSolver::do_analyze(const SpMat& A) {
   Impl& m = *impl_;
@@ -83,6 +94,26 @@ void PetscSolver::do_analyze(const SpMat& A) {
   petsc::check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, m.row_ptr.data(), m.col.data(),
                                          m.val.data(), &m.matrix),
                name(), "MatCreateSeqAIJWithArrays");
+  if (m.block_size > 1 && n % m.block_size == 0)
+    petsc::check(MatSetBlockSize(m.matrix, m.block_size), name(), "MatSetBlockSize");
+  if (m.near_null.rows() == n && m.near_null.cols() > 0) {
+    std::vector<::Vec> vectors(static_cast<std::size_t>(m.near_null.cols()));
+    for (Eigen::Index c = 0; c < m.near_null.cols(); ++c) {
+      ::Vec& v = vectors[static_cast<std::size_t>(c)];
+      petsc::check(VecCreateSeq(PETSC_COMM_SELF, n, &v), name(), "VecCreateSeq");
+      PetscScalar* data = nullptr;
+      VecGetArray(v, &data);
+      std::copy(m.near_null.col(c).data(), m.near_null.col(c).data() + n, data);
+      VecRestoreArray(v, &data);
+    }
+    MatNullSpace space = nullptr;
+    petsc::check(MatNullSpaceCreate(PETSC_COMM_SELF, PETSC_FALSE,
+                                    static_cast<PetscInt>(vectors.size()), vectors.data(), &space),
+                 name(), "MatNullSpaceCreate");
+    petsc::check(MatSetNearNullSpace(m.matrix, space), name(), "MatSetNearNullSpace");
+    MatNullSpaceDestroy(&space);  // the matrix keeps its reference
+    for (::Vec& v : vectors) VecDestroy(&v);
+  }
   petsc::check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n, nullptr, &m.b), name(), "VecCreate");
   petsc::check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n, nullptr, &m.x), name(), "VecCreate");
 }

@@ -23,6 +23,9 @@ class PetscSolver final : public SolverBase {
 
   std::string name() const override { return "petsc"; }
   bool requires_spd() const override { return false; }
+  /// Given to PETSc as the matrix's near-null space (MatSetNearNullSpace; GAMG uses it),
+  /// orthonormalised first, and the block size (MatSetBlockSize).
+  void set_near_null_space(const Mat& modes, int block_size) override;
 
  private:
   void do_analyze(const SpMat& A) override;

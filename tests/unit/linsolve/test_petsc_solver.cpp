@@ -10,6 +10,7 @@
 #include "linsolve/petsc/petsc_solver.hpp"
 #include "linsolve/sparse_solver.hpp"
 
+using hygear::Mat;
 using hygear::NumericalError;
 using hygear::SpMat;
 using hygear::Vec;
@@ -78,6 +79,11 @@ TEST_CASE("petsc: CG with GAMG chosen by prefixed options agrees with MUMPS and 
   CHECK((amg.solve(b) - 0.5 * x_ref).norm() <= 1e-10 * x_ref.norm());
   CHECK(amg.analyses() == 1);
   CHECK(amg.factorizations() == 2);
+  SECTION("with a near-null space (given unnormalised) and a block size") {
+    PetscSolver hinted("amg_");
+    hinted.set_near_null_space(Mat::Constant(A.rows(), 1, 3.0), 2);  // 2744 = 2 x 1372
+    CHECK((solve_with(hinted, A, b) - x_ref).norm() <= 1e-10 * x_ref.norm());
+  }
 }
 
 TEST_CASE("petsc: GMRES with hypre BoomerAMG solves a non-symmetric system like UMFPACK",
