@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #if HYGEAR_HAVE_MPI
@@ -27,6 +28,14 @@ bool built_with_mpi() {
 bool launched_by_mpi() {
   for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
     if (std::getenv(var)) return true;
+  return false;
+}
+
+bool is_launcher_variable(const std::string& name) {
+  // OMPI_ALLOW_RUN_AS_ROOT* is the user's own setting, not the job's.
+  if (name.rfind("OMPI_ALLOW_RUN_AS_ROOT", 0) == 0) return false;
+  for (const char* prefix : {"OMPI_", "PMIX_", "PMI_", "MPI_LOCAL", "HYDRA_"})
+    if (name.rfind(prefix, 0) == 0) return true;
   return false;
 }
 
@@ -63,6 +72,29 @@ int size() {
   return s;
 }
 
+std::optional<Message> poll_message() {
+  if (!mpi_running()) return std::nullopt;
+  int waiting = 0;
+  MPI_Status status;
+  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
+  if (!waiting) return std::nullopt;
+  int length = 0;
+  MPI_Get_count(&status, MPI_CHAR, &length);
+  Message m;
+  m.source = status.MPI_SOURCE;
+  m.tag = status.MPI_TAG;
+  m.text.resize(static_cast<std::size_t>(length));
+  MPI_Recv(m.text.data(), length, MPI_CHAR, m.source, m.tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return m;
+}
+
+void send_message(int dest, int tag, const std::string& text) {
+  if (!mpi_running()) throw std::runtime_error("send_message: MPI is not running");
+  if (MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, dest, tag, MPI_COMM_WORLD) !=
+      MPI_SUCCESS)
+    throw std::runtime_error("MPI_Send to rank " + std::to_string(dest) + " failed");
+}
+
 #else
 
 void start_mpi() {
@@ -75,6 +107,12 @@ int rank() {
 }
 int size() {
   return 1;
+}
+std::optional<Message> poll_message() {
+  return std::nullopt;
+}
+void send_message(int, int, const std::string&) {
+  throw std::runtime_error("send_message: this HyGear was built without MPI");
 }
 
 #endif

@@ -4,6 +4,8 @@
 // build option. MPI is started only by the features that need it (`--solver petsc`,
 // `sweep --mpi`), so a plain run never pays for it; finish_mpi() ends it (and PETSc) once.
 #include <functional>
+#include <optional>
+#include <string>
 
 namespace hygear::parallel {
 
@@ -25,6 +27,25 @@ int size();
 inline bool is_root() {
   return rank() == 0;
 }
+
+/// True for an environment variable an MPI launcher sets for its ranks (OMPI_*, PMIX_*, PMI_*,
+/// MPI_LOCAL*, HYDRA_*): a process started by a rank without them is not part of the job.
+bool is_launcher_variable(const std::string& name);
+
+/// A text message between ranks of MPI_COMM_WORLD (`sweep --mpi` hands out points with these).
+struct Message {
+  int source = -1;
+  int tag = -1;
+  std::string text;
+};
+
+/// The next message waiting for this rank (any source, any tag), received; nothing when none
+/// has arrived (MPI_Iprobe: never blocks). Nothing while MPI is not running.
+std::optional<Message> poll_message();
+
+/// Sends text to rank dest with tag (MPI_Send). Throws std::runtime_error on an MPI error, or
+/// when MPI is not running.
+void send_message(int dest, int tag, const std::string& text);
 
 /// Registers a step of the shutdown, run by finish_mpi() before MPI_Finalize in the reverse
 /// order of registration (PETSc registers PetscFinalize here).
