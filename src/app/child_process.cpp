@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "parallel/mpi_session.hpp"
+
 extern char** environ;
 
 namespace hygear::app {
@@ -25,7 +27,10 @@ std::string self_executable() {
 pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
                    const std::string& log_path, const std::vector<std::string>& extra_env) {
   std::vector<std::string> env;
-  for (char** e = environ; *e; ++e) env.emplace_back(*e);
+  for (char** e = environ; *e; ++e) {
+    const std::string kv = *e;
+    if (!parallel::is_launcher_variable(kv.substr(0, kv.find('=')))) env.push_back(kv);
+  }
   for (const std::string& kv : extra_env) {
     const std::string name = kv.substr(0, kv.find('='));
     if (!std::getenv(name.c_str())) env.push_back(kv);
@@ -56,15 +61,25 @@ pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
   return pid;
 }
 
-ChildExit poll_finished_child() {
+namespace {
+ChildExit wait_without_blocking(pid_t which) {
   ChildExit r;
   int status = 0;
-  const pid_t pid = waitpid(-1, &status, WNOHANG);
+  const pid_t pid = waitpid(which, &status, WNOHANG);
   if (pid <= 0) return r;
   r.pid = pid;
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   return r;
+}
+}  // namespace
+
+ChildExit poll_finished_child() {
+  return wait_without_blocking(-1);
+}
+
+ChildExit poll_child(pid_t pid) {
+  return wait_without_blocking(pid);
 }
 
 void interrupt_child(pid_t pid, int signal) {

@@ -12,7 +12,8 @@ namespace hygear::app {
 std::string self_executable();
 
 /// Starts exe with args; stdout and stderr go to log_path (created or truncated). The child
-/// inherits the environment plus `extra_env` ("NAME=value", added only when NAME is unset).
+/// inherits the environment plus `extra_env` ("NAME=value", added only when NAME is unset),
+/// less an MPI launcher's variables: a point started by a rank is not a rank of the job.
 /// Throws std::runtime_error when the process cannot be started.
 pid_t spawn_logged(const std::string& exe, const std::vector<std::string>& args,
                    const std::string& log_path, const std::vector<std::string>& extra_env);
@@ -25,6 +26,10 @@ struct ChildExit {
 
 /// A finished child, if any, without blocking.
 ChildExit poll_finished_child();
+
+/// The exit of child pid if it has finished, without blocking (pid -1 while it runs). Waits for
+/// that child only: under MPI the process may have other children of MPI's own.
+ChildExit poll_child(pid_t pid);
 
 /// Sends the stop request (SIGINT, SIGTERM or SIGHUP) to the child.
 void interrupt_child(pid_t pid, int signal);
