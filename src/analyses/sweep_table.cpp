@@ -39,6 +39,9 @@ std::map<std::string, double> headline_results(const nlohmann::json& summary) {
   std::map<std::string, double> out;
   for (const char* section : {"static", "modal", "dynamic"})
     if (summary.contains(section)) flatten(summary[section], section, out);
+  // Wall-clock timings are not results: the table of a resumed or distributed sweep is the
+  // one a single run writes (doc/sweeps.md). The point's summary.json keeps them.
+  out.erase("dynamic.vtk_write_s");
   return out;
 }
 

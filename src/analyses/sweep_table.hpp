@@ -19,7 +19,8 @@ struct SweepPointResult {
 };
 
 /// Every number of the "static", "modal" and "dynamic" sections of a summary.json, by dotted key
-/// (numeric arrays of up to 16 entries as key.1 ... key.n; longer arrays and text are left out).
+/// (numeric arrays of up to 16 entries as key.1 ... key.n; longer arrays and text are left out,
+/// and so is the one wall-clock timing, dynamic.vtk_write_s).
 std::map<std::string, double> headline_results(const nlohmann::json& summary);
 
 /// sweep.csv: point, the swept keys, status, error, then the union of the headline keys (sorted;
