@@ -23,6 +23,10 @@ struct SweepOptions {
   int jobs = 0;                         ///< parallel points; 0 = all cores
   bool retry_failed = false;            ///< re-run points that failed before
   bool restart = false;                 ///< discard a previous sweep in the output folder
+  bool mpi = false;                     ///< --mpi: points handed out to the MPI ranks
+  std::string slurm_script;             ///< --slurm FILE: write a job array, run nothing
+  long point = -1;                      ///< --point INDEX: run that point alone; < 0 = all
+  bool collect = false;                 ///< --collect: tables from the points' folders only
 };
 
 struct CommonOptions {

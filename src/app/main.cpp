@@ -127,6 +127,23 @@ int main(int argc, char** argv) {
                   "on resume, run the points that failed before again");
   sweep->add_flag("--restart", opt.sweep.restart,
                   "discard a previous sweep in the output folder and start over");
+  // Distributed sweeps (doc/sweeps.md): the output folder is shared by every process.
+  sweep->add_flag("--mpi", opt.sweep.mpi,
+                  "under mpirun -np K: rank 0 hands the points out, one at a time to each rank "
+                  "(itself too), and writes the tables; -o must be on a filesystem every rank "
+                  "sees. Not with -j");
+  sweep->add_option("--slurm", opt.sweep.slurm_script,
+                    "write a Slurm batch script FILE (a job array, one --point task per pending "
+                    "point) and the plan, run nothing, and print the --collect command; -o must "
+                    "be on a filesystem every node sees");
+  sweep
+      ->add_option("--point", opt.sweep.point,
+                   "run only the point of this index (0-based; a Slurm array task) into its "
+                   "folder, unless it is done already; no tables")
+      ->check(CLI::NonNegativeNumber);
+  sweep->add_flag("--collect", opt.sweep.collect,
+                  "run nothing: write sweep.csv and summary.json from the points' folders "
+                  "(points without a complete summary.json are pending)");
   add_analyses(sweep);
   add_transient_options(sweep);
   add("export", "write M, C, K and mesh coupling vectors in Matrix Market form", Command::Export,
