@@ -34,7 +34,7 @@ int processes_mentioning(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("SIGTERM and SIGHUP stop a sweep and its points; the resumed sweep is complete",
+TEST_CASE("SIGTERM and SIGHUP stop a sweep and its points and the resumed sweep is complete",
           "[cli][sweep][integrity]") {
   const auto [sig, code] = GENERATE(table<int, int>({{SIGTERM, 143}, {SIGHUP, 129}}));
   TempDir dir;
