@@ -132,14 +132,17 @@ int main(int argc, char** argv) {
                   "under mpirun -np K: rank 0 hands the points out, one at a time to each rank "
                   "(itself too), and writes the tables; -o must be on a filesystem every rank "
                   "sees. Not with -j");
-  sweep->add_option("--slurm", opt.sweep.slurm_script,
-                    "write a Slurm batch script FILE (a job array, one --point task per pending "
-                    "point) and the plan, run nothing, and print the --collect command; -o must "
-                    "be on a filesystem every node sees");
+  sweep
+      ->add_option("--slurm", opt.sweep.slurm_script,
+                   "write a Slurm batch script FILE (a job array, one --point task per pending "
+                   "point) and the plan, run nothing, and print the --collect command; -o must "
+                   "be on a filesystem every node sees")
+      ->type_name("FILE");
   sweep
       ->add_option("--point", opt.sweep.point,
                    "run only the point of this index (0-based; a Slurm array task) into its "
                    "folder, unless it is done already; no tables")
+      ->type_name("INDEX")
       ->check(CLI::NonNegativeNumber);
   sweep->add_flag("--collect", opt.sweep.collect,
                   "run nothing: write sweep.csv and summary.json from the points' folders "
