@@ -242,8 +242,9 @@ TEST_CASE("a Slurm job array of --point tasks and --collect give the sweep.csv o
   CHECK(text.find("\n#SBATCH --job-name=") != std::string::npos);
   CHECK(text.find("\n#SBATCH --cpus-per-task=1\n") != std::string::npos);
   CHECK(text.find("\n#SBATCH --output=" + out + "/slurm/%A_%a.log\n") != std::string::npos);
-  CHECK(fs::is_directory(out + "/slurm"));  // Slurm does not create it
-  CHECK(text.find(std::string("exec ") + HYGEAR_CLI + " sweep ") != std::string::npos);
+  CHECK(fs::is_directory(out + "/slurm"));                     // Slurm does not create it
+  const std::string exe = fs::canonical(HYGEAR_CLI).string();  // the script's absolute path
+  CHECK(text.find("exec " + exe + " sweep ") != std::string::npos);
   CHECK(text.find("--point \"${SLURM_ARRAY_TASK_ID") != std::string::npos);
 
   // The array's tasks, as Slurm would start them (bash, SLURM_ARRAY_TASK_ID set).
