@@ -32,9 +32,10 @@ cmp "$out/serial/sweep.csv" "$out/parallel/sweep.csv" > /dev/null && echo "  swe
 # The same points handed out to MPI ranks (doc/sweeps.md): one machine, as many ranks as cores.
 mpirun=(mpirun -np "$jobs" --oversubscribe --bind-to none)
 [ "$(id -u)" = 0 ] && mpirun+=(--allow-run-as-root)
+probe=$("$hygear" "${sweep[@]}" -o "$out/probe" --mpi --collect 2>&1 || true)  # an input error
 if ! command -v mpirun > /dev/null; then
   echo "  mpirun: not installed, --mpi not measured"
-elif "$hygear" "${sweep[@]}" -o "$out/probe" --mpi --collect 2>&1 | grep -q "built without MPI"; then
+elif [[ $probe == *"built without MPI"* ]]; then
   echo "  --mpi: this hygear was built without MPI (HYGEAR_WITH_PETSC=OFF), not measured"
 else
   tm=$(seconds "${mpirun[@]}" "$hygear" "${sweep[@]}" -o "$out/mpi" --mpi)
