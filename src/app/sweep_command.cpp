@@ -246,7 +246,7 @@ int run_worker() {
     if (stopping && child < 0) break;
     if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  return interrupted_exit_code();
+  return 0;  // the sweep's exit code is rank 0's (mpirun returns the first non-zero one)
 }
 
 // Rank 0's promise to the workers: they are told to stop once, when the points are done or
@@ -257,10 +257,12 @@ class Workers {
   void release() noexcept {
     if (released_) return;
     released_ = true;
-    for (int r = 1; r < parallel::size(); ++r) try {
+    for (int r = 1; r < parallel::size(); ++r) {
+      try {
         parallel::send_message(r, kStop, "");
       } catch (const std::exception&) {  // MPI is failing: mpirun ends the job
       }
+    }
   }
 
  private:
@@ -269,8 +271,8 @@ class Workers {
 
 // Runs the queued points: up to local_jobs at a time as children of this process and, under
 // --mpi, one on each worker rank, handed out as slots free up. Returns once every queued point
-// ended or, after a stop request, once the running ones have stopped. tables: rewrite
-// sweep.csv at least once a second. Returns the points each rank ran to their end.
+// ended or, after a stop request, once the running ones have stopped, with the number of points
+// each rank ran to their end. tables: rewrite sweep.csv at least once a second.
 std::vector<long> run_points(Sweep& sw, std::deque<std::size_t> queue, int local_jobs,
                              Progress* progress, bool tables) {
   const std::string exe = self_executable();

@@ -120,10 +120,11 @@ class BackgroundMpirun {
   int code_ = -1;
 };
 
-// The processes whose command line mentions text, and among them rank 0 (-1 if none).
-std::vector<int> processes_with(const std::string& text, int* rank0 = nullptr) {
+// The processes whose command line mentions text, and among them the sweep of MPI rank
+// `rank` (-1 if none).
+std::vector<int> processes_with(const std::string& text, int rank = 0, int* pid = nullptr) {
   std::vector<int> pids;
-  if (rank0) *rank0 = -1;
+  if (pid) *pid = -1;
   DIR* proc = ::opendir("/proc");
   if (!proc) return pids;
   while (dirent* e = ::readdir(proc)) {
@@ -135,9 +136,10 @@ std::vector<int> processes_with(const std::string& text, int* rank0 = nullptr) {
     if (cmd.find(text) == std::string::npos) continue;
     pids.push_back(std::stoi(e->d_name));
     std::string env = read_text(dir + "/environ");
-    if (rank0 && cmd.find(" sweep ") != std::string::npos &&
-        env.find(std::string("OMPI_COMM_WORLD_RANK=0") + '\0') != std::string::npos)
-      *rank0 = pids.back();
+    const std::string rank_variable = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + '\0';
+    if (pid && cmd.find(" sweep ") != std::string::npos &&
+        env.find(rank_variable) != std::string::npos)
+      *pid = pids.back();
   }
   ::closedir(proc);
   return pids;
@@ -328,8 +330,12 @@ TEST_CASE("sweep --point out of range and --collect with points not run", "[cli]
   CHECK(cb.out.find("p0001 failed") != std::string::npos);
 }
 
-TEST_CASE("a stopped sweep --mpi leaves a folder that resumes to the uninterrupted sweep.csv",
-          "[cli][sweep][mpi][integrity]") {
+namespace {
+
+// A 4-point transient sweep --mpi on 2 ranks, sent SIGTERM while both ranks run a point: to
+// "rank0", to the worker "rank1", or to "mpirun"; then checked against an uninterrupted -j 2
+// sweep, after a resume where points were left.
+void stop_mpi_sweep(const std::string& target) {
   const std::string missing = mpi_missing();
   if (!missing.empty()) {
     WARN("skipped: " << missing);
@@ -337,50 +343,66 @@ TEST_CASE("a stopped sweep --mpi leaves a folder that resumes to the uninterrupt
   }
   TempDir dir;
   const std::string file = dir / "case.yaml";
-  // About 0.3 s per point: 800 s of a 25 Hz mesh, statistics of every 100th step.
+  // About 0.2 s per point: 500 s of a 25 Hz mesh, statistics of every 100th step.
   write_text(file, hygear::test::gear_pair_case(0.5, 0.1) +
-                       "analyses: {transient: {duration: 800, output_stride: 100}}\n");
+                       "analyses: {transient: {duration: 500, output_stride: 100}}\n");
   const std::vector<std::string> sweep = {"sweep", file, "-q", "--param",
                                           "analyses.transient.skip=0,10,20,30"};
-  const std::string whole = dir / "whole";
+  const std::string whole = dir / "whole", cut = dir / "cut";
   REQUIRE(run_cli(with(sweep, {"-j", "2", "-o", whole}), dir).exit_code == 0);
 
-  // SIGTERM to rank 0 (as a user or a script may send it), then to mpirun (a batch scheduler's
-  // stop, which mpirun passes on to every rank a second later, and kills them one more second
-  // later).
-  for (const bool to_rank0 : {true, false}) {
-    const std::string cut = dir / (to_rank0 ? "cut-rank0" : "cut-mpirun");
-    BackgroundMpirun run(
-        mpirun(2) + " " + quoted(with(with({HYGEAR_CLI}, sweep), {"--mpi", "-o", cut})),
-        dir / "log.txt");
-    int rank0 = -1;
-    for (int i = 0; i < 3000 && !fs::exists(cut + "/points/p0001/transient_time_series.csv.part");
-         ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    processes_with(cut + " ", &rank0);  // the ranks' own -o
-    INFO((to_rank0 ? "to rank 0: " : "to mpirun: ") << read_text(dir / "log.txt"));
-    REQUIRE(rank0 > 0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // both ranks run a point
-    if (to_rank0)
-      ::kill(rank0, SIGTERM);
-    else
-      run.signal(SIGTERM);
-    const int rc = run.wait();
-    INFO("mpirun exit " << rc << "; " << read_text(dir / "log.txt"));
-    for (int i = 0; i < 300 && !processes_with(cut + "/points/").empty(); ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    CHECK(processes_with(cut + "/points/").empty());  // every point ended with the sweep
-    if (to_rank0) {  // rank 0 stopped the worker's point too and wrote the summary
-      CHECK(rc == 143);
-      const nlohmann::json s = nlohmann::json::parse(read_text(cut + "/summary.json"));
-      CHECK(s["sweep"]["interrupted"].get<bool>());
-      CHECK(s["sweep"]["pending"].get<int>() > 0);
-    } else {
-      CHECK(rc != 0);
-    }
-    const CliResult resumed = run_cli(with(sweep, {"-j", "2", "-o", cut}), dir);
-    INFO(resumed.err);
-    REQUIRE(resumed.exit_code == 0);
+  BackgroundMpirun run(
+      mpirun(2) + " " + quoted(with(with({HYGEAR_CLI}, sweep), {"--mpi", "-o", cut})),
+      dir / "log.txt");
+  int rank_pid = -1;
+  for (int i = 0; i < 3000 && !fs::exists(cut + "/points/p0001/transient_time_series.csv.part");
+       ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  processes_with(cut + " ", target == "rank1" ? 1 : 0, &rank_pid);  // the ranks' own -o
+  INFO("SIGTERM to " << target << ": " << read_text(dir / "log.txt"));
+  REQUIRE(rank_pid > 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // both ranks run a point
+  if (target == "mpirun")
+    run.signal(SIGTERM);
+  else
+    ::kill(rank_pid, SIGTERM);
+  const int rc = run.wait();
+  INFO("mpirun exit " << rc << "; " << read_text(dir / "log.txt"));
+  for (int i = 0; i < 300 && !processes_with(cut + "/points/").empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  CHECK(processes_with(cut + "/points/").empty());  // every point ended with the sweep
+  if (target == "rank1") {  // its point went back to the queue; the exit code is rank 0's
+    CHECK(rc == 0);
     CHECK(read_text(cut + "/sweep.csv") == read_text(whole + "/sweep.csv"));
+    return;
   }
+  if (target == "rank0") {  // rank 0 stopped the worker's point too and wrote the summary
+    CHECK(rc == 143);
+    const nlohmann::json s = nlohmann::json::parse(read_text(cut + "/summary.json"));
+    CHECK(s["sweep"]["interrupted"].get<bool>());
+    CHECK(s["sweep"]["pending"].get<int>() > 0);
+  } else {
+    CHECK(rc != 0);
+  }
+  const CliResult resumed = run_cli(with(sweep, {"-j", "2", "-o", cut}), dir);
+  INFO(resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(read_text(cut + "/sweep.csv") == read_text(whole + "/sweep.csv"));
+}
+
+}  // namespace
+
+TEST_CASE("SIGTERM to rank 0 stops a sweep --mpi and the resumed sweep.csv is the whole one",
+          "[cli][sweep][mpi][integrity]") {
+  stop_mpi_sweep("rank0");
+}
+
+TEST_CASE("SIGTERM to a worker rank alone hands its point back and the sweep --mpi completes",
+          "[cli][sweep][mpi][integrity]") {
+  stop_mpi_sweep("rank1");
+}
+
+TEST_CASE("SIGTERM to mpirun stops a sweep --mpi and the folder resumes to the whole sweep.csv",
+          "[cli][sweep][mpi][integrity]") {
+  stop_mpi_sweep("mpirun");
 }
