@@ -39,9 +39,10 @@ TEST_CASE("SIGTERM and SIGHUP stop a sweep and its points and the resumed sweep 
   const auto [sig, code] = GENERATE(table<int, int>({{SIGTERM, 143}, {SIGHUP, 129}}));
   TempDir dir;
   const std::string file = dir / "case.yaml";
-  // About a second per point: 100 s of a 25 Hz mesh at 32 steps per period.
+  // About 0.2 s per point: 500 s of a 25 Hz mesh at 32 steps per period (100 s took 0.07 s: the
+  // sweep could end before the signal).
   write_text(file, hygear::test::gear_pair_case(0.5, 0.1) +
-                       "analyses: {transient: {duration: 100, output_stride: 100}}\n");
+                       "analyses: {transient: {duration: 500, output_stride: 100}}\n");
   const std::vector<std::string> sweep = {
       "sweep", file, "-q", "-j", "2", "--param", "analyses.transient.skip=0,10,20,30"};
   auto with_out = [&](const std::string& out) {
@@ -54,7 +55,7 @@ TEST_CASE("SIGTERM and SIGHUP stop a sweep and its points and the resumed sweep 
 
   BackgroundCli run(with_out(cut), dir / "log.txt");
   REQUIRE(run.wait_for_file(cut + "/points/p0001/transient_time_series.csv.part", 60));
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // p0000 and p0001 run
   run.signal(sig);
   const int rc = run.wait();
   INFO(read_text(dir / "log.txt"));
