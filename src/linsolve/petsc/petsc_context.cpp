@@ -26,6 +26,11 @@ void add_options(const std::string& options) {
   initialize();
   if (PetscOptionsInsertString(nullptr, options.c_str()) != 0)
     throw std::invalid_argument("PETSc rejects the options '" + options + "'");
+  // -log_view is read by PetscInitialize, which ran before: start the logging it asks for
+  // here (PetscFinalize prints it).
+  PetscBool log_view = PETSC_FALSE;
+  PetscOptionsHasName(nullptr, nullptr, "-log_view", &log_view);
+  if (log_view) PetscLogDefaultBegin();
 }
 
 void check(PetscErrorCode code, const std::string& who, const char* what) {
