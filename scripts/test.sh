@@ -49,7 +49,8 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   # The run-up (140 000 steps, 3 s here, a minute or more there) steps the transient loop the
   # ramp's unit and error tests, the quasi-static and the transient tests run under them.
   slow+='|a run-up through a Campbell crossing'
-  # OpenMPI's start-up allocations (PETSc backend) are suppressed by name: tests/lsan.supp.
+  # OpenMPI's start-up allocations (PETSc backend) are suppressed by name: tests/lsan.supp
+  # (the tests that start MPI use the slow unwinder, tests/CMakeLists.txt).
   lsan_supp="$PWD/tests/lsan.supp"
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \

@@ -19,6 +19,9 @@ set(hygear_own_translation_unit
     cli/transient/test_transient_options.cpp verification/ring/test_ring_coupled.cpp
     verification/ring/test_solid_rim_coupled.cpp verification/shafts/test_supports.cpp)
 
+# Test folders whose tests start MPI (through PETSc or sweep --mpi).
+set(hygear_mpi_test_dirs unit/linsolve unit/modal cli/transient cli/sweep)
+
 function(hygear_test_dir kind dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${dir}/*.cpp)
   if(NOT _src)
@@ -38,8 +41,16 @@ function(hygear_test_dir kind dir)
   if(DEFINED hygear_test_timeout_${kind}_${dir})
     set(_timeout ${hygear_test_timeout_${kind}_${dir}})
   endif()
+  set(_env)
+  if(HYGEAR_SANITIZE AND HYGEAR_USE_PETSC AND "${kind}/${dir}" IN_LIST hygear_mpi_test_dirs)
+    # These start MPI (the petsc solver, sweep --mpi). OpenMPI keeps its start-up allocations
+    # to the end; tests/lsan.supp names its libraries, which only LeakSanitizer's slow unwinder
+    # reaches through libc's frames (the fast one stops there and reports them as leaks).
+    set(_env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0")
+  endif()
   catch_discover_tests(${_name} TEST_PREFIX "${kind}/${dir}: "
-                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES TIMEOUT ${_timeout})
+                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR} PROPERTIES TIMEOUT ${_timeout}
+                       ${_env})
 endfunction()
 
 # Per-folder ctest timeouts [s]. unit/io reads 100 000 bodies: about 15 s when reading is linear
