@@ -49,6 +49,10 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   # The run-up (140 000 steps, 3 s here, a minute or more there) steps the transient loop the
   # ramp's unit and error tests, the quasi-static and the transient tests run under them.
   slow+='|a run-up through a Campbell crossing'
+  # The sweep's stop tests (100-200 s each here) wait out points long enough for a signal to
+  # land mid-sweep, some under mpirun; the other sweep tests run the same code under them.
+  slow+='|SIGTERM and SIGHUP stop a sweep|SIGTERM to a worker rank alone'
+  slow+='|SIGTERM to mpirun stops a sweep|SIGTERM to rank 0 stops a sweep'
   # OpenMPI's start-up allocations (PETSc backend) are suppressed by name: tests/lsan.supp
   # (the tests that start MPI use the slow unwinder, tests/CMakeLists.txt).
   lsan_supp="$PWD/tests/lsan.supp"

@@ -23,6 +23,7 @@ OMP_NUM_THREADS=1 (set here). Not part of ctest; meshes are made in a temporary 
 
 usage: bench_petsc_ring.py [--hygear build/bin/hygear] [--dofs 1e5,3e5] [--amg-dofs 1e6]
                            [--repeat 3] [--steps 200] [--no-calculix] [--only static,...]
+                           [--static-solvers cholmod,petsc-mumps-lu,...]
 """
 import argparse
 import json
@@ -186,6 +187,8 @@ def main():
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--no-calculix", action="store_true")
     ap.add_argument("--only", default="static,transient,amg,calculix")
+    ap.add_argument("--static-solvers", default=",".join(STATIC_SOLVERS),
+                    help="comma list of " + ", ".join(STATIC_SOLVERS))
     a = ap.parse_args()
     only = set(a.only.split(","))
     hygear = os.path.abspath(a.hygear)
@@ -208,9 +211,10 @@ def main():
                                                                               model["dofs"]))
             if "static" in only:
                 print("static (one carrier angle, contact iterations included):")
-                rows = {k: [] for k in STATIC_SOLVERS}
+                rows = {k: [] for k in a.static_solvers.split(",")}
                 for _ in range(a.repeat):
-                    for label, (solver, options) in STATIC_SOLVERS.items():
+                    for label in rows:
+                        solver, options = STATIC_SOLVERS[label]
                         opts = (options + " -log_view -ksp_converged_reason").strip()
                         cmd = hygear_cmd(hygear, "static", mesh, out, solver,
                                          opts if solver == "petsc" else "", [])
