@@ -50,7 +50,7 @@ def mesh_parameters(dofs):
     layer; a layer adds two node planes after the subdivision; nodes ~ 1 / size^2 in-plane)."""
     layers = 1 if dofs <= 1.5e5 else (2 if dofs <= 5e5 else 3)
     planes = 2 * layers + 1
-    size = 0.03 * (84000 * planes / 3 / dofs) ** 0.5
+    size = 0.0275 * (84000 * planes / 3 / dofs) ** 0.5  # 0.03 gave 84 000 DOFs for 1e5
     return size, layers
 
 
@@ -127,7 +127,7 @@ def summarise(label, rows):
             t = statistics.median(x[1] for x in phases[k])
             parts.append("%s %.2f s (x%d)" % (k, t, phases[k][0][0]))
     if "iterations" in phases:
-        parts.append("CG iterations %d" % phases["iterations"][0][0])
+        parts.append("KSP iterations %d" % phases["iterations"][0][0])
     if "PCSetUp" in phases:
         petsc_total += statistics.median(x[1] for x in phases["PCSetUp"])
     if "KSPSolve" in phases:

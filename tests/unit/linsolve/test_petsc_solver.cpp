@@ -2,6 +2,8 @@
 // solver_names(), so MUMPS LU is checked there): Krylov solvers with algebraic multigrid chosen
 // by PETSc options, agreement with the direct solvers, and a KSP that does not converge.
 #if HYGEAR_HAVE_PETSC
+#include <petsclog.h>
+
 #include <catch2/catch.hpp>
 #include <random>
 #include <vector>
@@ -97,6 +99,30 @@ TEST_CASE("petsc: GMRES with hypre BoomerAMG solves a non-symmetric system like 
   auto umfpack = make_solver("umfpack");
   const Vec x_ref = solve_with(*umfpack, A, b);
   CHECK((x - x_ref).norm() <= 1e-10 * x_ref.norm());
+}
+
+TEST_CASE("petsc: MUMPS analyses a pattern once and refactors on it (PETSc's own event log)",
+          "[linsolve][petsc]") {
+  const SpMat A = grid_operator(8, 0.3);
+  const Vec b = random_rhs(static_cast<int>(A.rows()), 4);
+  PetscSolver lu;  // starts PETSc; then its event log
+  REQUIRE(PetscLogDefaultBegin() == 0);
+  const auto count = [](const char* event) {
+    PetscLogEvent id = 0;
+    PetscEventPerfInfo info{};
+    REQUIRE(PetscLogEventGetId(event, &id) == 0);
+    REQUIRE(PetscLogEventGetPerfInfo(0, id, &info) == 0);  // stage 0: the main stage
+    return info.count;
+  };
+  const int symbolic0 = count("MatLUFactorSym"), numeric0 = count("MatLUFactorNum");
+  lu.analyze_pattern(A);
+  for (int k = 1; k <= 4; ++k) {
+    const SpMat Ak = static_cast<double>(k) * A;
+    lu.factorize(Ak);
+    CHECK((Ak * lu.solve(b) - b).norm() <= 1e-12 * b.norm());
+  }
+  CHECK(count("MatLUFactorSym") - symbolic0 == 1);
+  CHECK(count("MatLUFactorNum") - numeric0 == 4);
 }
 
 TEST_CASE("petsc: a Krylov solve that does not converge is a NumericalError with the reason",
