@@ -87,11 +87,13 @@ void PetscSolver::do_analyze(const SpMat& A) {
 
 void PetscSolver::do_factorize(const SpMat& A) {
   Impl& m = *impl_;
+  // Values written through MatSeqAIJGetArray/RestoreArray: PETSc then knows they changed and
+  // the PC refactors (reusing MUMPS's symbolic analysis, the pattern being the same).
+  PetscScalar* values = nullptr;
+  petsc::check(MatSeqAIJGetArray(m.matrix, &values), name(), "MatSeqAIJGetArray");
   const auto nnz = static_cast<std::size_t>(A.nonZeros());
-  for (std::size_t k = 0; k < nnz; ++k) m.val[m.csr_of[k]] = A.valuePtr()[k];
-  // The values changed in place under PETSc: bump the object's state so the PC refactors.
-  petsc::check(PetscObjectStateIncrease(reinterpret_cast<PetscObject>(m.matrix)), name(),
-               "PetscObjectStateIncrease");
+  for (std::size_t k = 0; k < nnz; ++k) values[m.csr_of[k]] = A.valuePtr()[k];
+  petsc::check(MatSeqAIJRestoreArray(m.matrix, &values), name(), "MatSeqAIJRestoreArray");
   if (!m.ksp) {
     petsc::check(KSPCreate(PETSC_COMM_SELF, &m.ksp), name(), "KSPCreate");
     petsc::check(KSPSetType(m.ksp, KSPPREONLY), name(), "KSPSetType");
