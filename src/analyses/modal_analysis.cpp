@@ -25,6 +25,7 @@ ModalResult compute_modes(const GearSystem& system, const Configuration& config,
   modal::EigenOptions opt;
   opt.method = settings.method == "dense"          ? modal::EigenMethod::Dense
                : settings.method == "shift-invert" ? modal::EigenMethod::ShiftInvert
+               : settings.method == "slepc"        ? modal::EigenMethod::Slepc
                                                    : modal::EigenMethod::Auto;
   opt.count = settings.count;
   opt.dense_limit = ModalSettings::kDenseLimit;

@@ -59,7 +59,12 @@ void read_analyses(YamlMap& root, AnalysisSettings& a, const Model& model) {
   }
   if (auto mo = an->map("modal")) {
     a.modal.count = mo->integer("count", 0, 0, 1000000);
-    a.modal.method = mo->choice("method", "auto", {"auto", "dense", "shift-invert"});
+    a.modal.method = mo->choice("method", "auto", {"auto", "dense", "shift-invert", "slepc"});
+    if (a.modal.method == "slepc" && !HYGEAR_HAVE_SLEPC)
+      mo->fail("method",
+               "method slepc is not in this build (it needs SLEPc with PETSc, "
+               "HYGEAR_WITH_PETSC); install libslepc-real3.18-dev (scripts/install-deps.sh) and "
+               "rebuild");
     a.modal.solver = mo->choice("solver", "cholmod", linsolve::solver_names());
     check_modal_count(*mo, a.modal, model);
     mo->done();

@@ -1,4 +1,4 @@
-// solve_generalized: input validation, Dense / ShiftInvert dispatch and the common
+// solve_generalized: input validation, Dense / ShiftInvert / Slepc dispatch and the common
 // post-processing (ordering, clipping, mass normalisation, sign convention).
 #include "modal/generalized_eigen.hpp"
 
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -55,6 +56,10 @@ void finalize(const SpMat& K, const SpMat& M, double sigma, EigenResult& result)
 
 }  // namespace detail
 
+bool slepc_available() {
+  return HYGEAR_HAVE_SLEPC != 0;
+}
+
 EigenResult solve_generalized(const SpMat& K, const SpMat& M, const EigenOptions& options) {
   const Eigen::Index n = K.rows();
   if (K.cols() != n || M.rows() != n || M.cols() != n)
@@ -69,7 +74,13 @@ EigenResult solve_generalized(const SpMat& K, const SpMat& M, const EigenOptions
 
   EigenMethod method = options.method;
   if (method == EigenMethod::Auto)
-    method = n <= options.dense_limit ? EigenMethod::Dense : EigenMethod::ShiftInvert;
+    method = n <= options.dense_limit                         ? EigenMethod::Dense
+             : options.solver == "petsc" && slepc_available() ? EigenMethod::Slepc
+                                                              : EigenMethod::ShiftInvert;
+  if (method == EigenMethod::Slepc && !slepc_available())
+    throw std::invalid_argument(
+        "eigen: method slepc is not in this build (it needs SLEPc with PETSc, "
+        "HYGEAR_WITH_PETSC; install libslepc-real3.18-dev (scripts/install-deps.sh) and rebuild)");
 
   EigenResult result;
   double sigma = 0.0;
@@ -78,12 +89,20 @@ EigenResult solve_generalized(const SpMat& K, const SpMat& M, const EigenOptions
     if (count > n) throw std::invalid_argument("eigen: count exceeds the number of DOFs");
     result = detail::solve_dense(K, M, count);
   } else {
-    if (n < 2) throw std::invalid_argument("eigen: shift-invert needs at least 2 DOFs");
+    const char* name = method == EigenMethod::Slepc ? "slepc" : "shift-invert";
+    if (n < 2)
+      throw std::invalid_argument(std::string("eigen: ") + name + " needs at least 2 DOFs");
     const int count =
         options.count == 0 ? static_cast<int>(std::min<Eigen::Index>(n - 1, 20)) : options.count;
     if (count > n - 1)
-      throw std::invalid_argument("eigen: shift-invert computes at most n-1 modes (use dense)");
-    result = detail::solve_shift_invert(K, M, count, options);
+      throw std::invalid_argument(std::string("eigen: ") + name +
+                                  " computes at most n-1 modes (use dense)");
+#if HYGEAR_HAVE_SLEPC
+    if (method == EigenMethod::Slepc)
+      result = detail::solve_slepc(K, M, count, options);
+    else
+#endif
+      result = detail::solve_shift_invert(K, M, count, options);
     sigma = options.shift;
   }
   detail::finalize(K, M, sigma, result);

@@ -22,19 +22,20 @@ struct StaticSettings {
 };
 
 struct ModalSettings {
-  /// method auto solves densely up to this many DOFs, by shift-invert above.
+  /// method auto solves densely up to this many DOFs, by shift-invert above (by slepc above
+  /// when the solver is petsc and SLEPc is in the build).
   static constexpr int kDenseLimit = 1500;
 
   bool requested = false;
-  int count = 0;                ///< modes wanted; 0 = all (dense) / 20 (shift-invert)
-  std::string method = "auto";  ///< auto | dense | shift-invert
+  int count = 0;                ///< modes wanted; 0 = all (dense) / 20 (shift-invert, slepc)
+  std::string method = "auto";  ///< auto | dense | shift-invert | slepc
   std::string solver = "cholmod";
 
   bool dense(int dofs) const {
     return method == "dense" || (method == "auto" && dofs <= kDenseLimit);
   }
   /// Most modes the method computes for a model with dofs DOFs: all of them (dense), or one
-  /// fewer (shift-invert: Lanczos needs fewer modes than DOFs).
+  /// fewer (shift-invert, slepc: Lanczos and Krylov-Schur need fewer modes than DOFs).
   int max_count(int dofs) const { return dense(dofs) ? dofs : dofs - 1; }
 };
 
