@@ -16,7 +16,8 @@ set(hygear_own_translation_unit
     cli/input_errors/test_bad_shaft_input.cpp cli/input_errors/test_check_rejects.cpp
     cli/input_errors/test_odd_inputs.cpp cli/resonance/test_design_factors_cli.cpp
     cli/resonance/test_interference_cli.cpp cli/transient/test_run_up_cli.cpp
-    cli/transient/test_transient_options.cpp verification/ring/test_ring_coupled.cpp
+    cli/transient/test_transient_options.cpp unit/modal/test_slepc_eigen.cpp
+    verification/ring/test_ring_coupled.cpp
     verification/ring/test_solid_rim_coupled.cpp verification/shafts/test_supports.cpp)
 
 function(hygear_test_dir kind dir)
