@@ -17,6 +17,8 @@ namespace {
 
 const std::string kCase = std::string(HYGEAR_SOURCE_DIR) + "/cases/lin-parker-1999";
 
+#if HYGEAR_HAVE_SLEPC
+
 // PETSC_OPTIONS for the processes started in a scope.
 class PetscOptions {
  public:
@@ -31,6 +33,8 @@ class PetscOptions {
 std::vector<std::vector<std::string>> table(const TempDir& dir, const std::string& name) {
   return csv_rows(read_text(dir / name));
 }
+
+#endif  // HYGEAR_HAVE_SLEPC
 
 }  // namespace
 

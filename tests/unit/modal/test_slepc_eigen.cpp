@@ -31,16 +31,6 @@ struct Pencil {
   SpMat K, M;
 };
 
-// K (mean stiffnesses, initial configuration) and M of a case, as compute_modes takes them.
-Pencil gearbox_pencil(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  const hygear::GearSystem system(hygear::test::case_from_yaml(yaml, overrides).model);
-  const hygear::Assembler& as = system.assembler();
-  Pencil p;
-  as.assemble(as.elements(hygear::Configuration::initial(system.model())), p.K, nullptr);
-  p.M = as.mass();
-  return p;
-}
-
 // Free-free chain of n masses m joined by springs k.
 Pencil free_chain(int n, double k, double m) {
   std::vector<hygear::Triplet> tk, tm;
@@ -64,6 +54,18 @@ EigenOptions options(EigenMethod method, int count, const std::string& solver = 
   o.solver = solver;
   o.shift = -std::pow(2 * hygear::kPi, 2);  // compute_modes's shift: -(2 pi 1 Hz)^2
   return o;
+}
+
+#if HYGEAR_HAVE_SLEPC
+
+// K (mean stiffnesses, initial configuration) and M of a case, as compute_modes takes them.
+Pencil gearbox_pencil(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  const hygear::GearSystem system(hygear::test::case_from_yaml(yaml, overrides).model);
+  const hygear::Assembler& as = system.assembler();
+  Pencil p;
+  as.assemble(as.elements(hygear::Configuration::initial(system.model())), p.K, nullptr);
+  p.M = as.mass();
+  return p;
 }
 
 // Eigenvalues below this are rigid-body modes: finalize's clipping threshold, 1e-8 of the
@@ -114,6 +116,8 @@ EigenResult spectra_as_reference(const EigenResult& spectra, const EigenResult& 
   ref.method = spectra.method;
   return ref;
 }
+
+#endif  // HYGEAR_HAVE_SLEPC
 
 }  // namespace
 
