@@ -6,12 +6,14 @@
 //   dofs N setup_s T setup_peak_kB S rss_kB R solve_s T solve_peak_kB P method NAME hz f...
 // with S the peak resident memory of the set-up, R the resident memory when the solve starts
 // (VmRSS after malloc_trim) and P the peak during the solve (VmHWM, reset before it): P - R is
-// the solver's own memory. METHOD none stops after the assembly.
+// the solver's own memory. METHOD none stops after the assembly and times the sparse Cholesky
+// of M that both sparse paths start with (mass_check_s).
 //
 // Usage: hygear_bench_modal CASE METHOD COUNT [SOLVER] [--set key=value ...]
 //   METHOD: dense | shift-invert | slepc | none;  SOLVER: the shift-invert backend (cholmod)
 #include <malloc.h>
 
+#include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,7 +70,13 @@ int main(int argc, char** argv) {
     const double setup = std::chrono::duration<double>(Clock::now() - t0).count();
     std::printf("dofs %d setup_s %.3f setup_peak_kB %ld", static_cast<int>(K.rows()), setup,
                 status_kb("VmHWM:"));
-    if (method != "none") {
+    if (method == "none") {
+      // What both sparse paths spend first: the sparse Cholesky of M that checks it is
+      // positive definite (shift_invert_eigen.cpp, slepc_eigen.cpp).
+      const auto t1 = Clock::now();
+      Eigen::SimplicialLLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> mass_llt(as.mass());
+      std::printf(" mass_check_s %.3f", std::chrono::duration<double>(Clock::now() - t1).count());
+    } else {
       modal::EigenOptions o;
       o.method = method == "dense"          ? modal::EigenMethod::Dense
                  : method == "shift-invert" ? modal::EigenMethod::ShiftInvert

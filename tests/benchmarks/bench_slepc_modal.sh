@@ -57,14 +57,15 @@ for line in open(sys.argv[1]):
     rows.setdefault(label, []).append(dict(
         solve=float(kv.get("solve_s", 0)), wall=wall, peak=peak, setup=float(kv["setup_s"]),
         setup_peak=mb("setup_peak_kB"), own=mb("solve_peak_kB") - mb("rss_kB"), hz=hz,
-        method=kv.get("method", "-"), dofs=int(kv["dofs"])))
+        method=kv.get("method", "-"), dofs=int(kv["dofs"]), mass_check=kv.get("mass_check_s")))
 cell = lambda v: f"{statistics.median(v):6.2f} [{min(v):.2f}, {max(v):.2f}]"
 med = lambda r, key: statistics.median(x[key] for x in r)
 ref = rows["spectra+cholmod"][0]["hz"]
 s = rows["set-up"][0]
 print(f"wtg-1.5mw with a 3-D solid ring: {s['dofs']} DOFs, the lowest {sys.argv[3]} modes, "
       f"{sys.argv[2]} runs per method; {sys.argv[4]} cores, 1 thread, np = 1")
-print(f"set-up (read, mesh, assembly): {s['setup']:.2f} s, peak {s['setup_peak']:.0f} MB")
+print(f"set-up (read, mesh, assembly): {s['setup']:.2f} s, peak {s['setup_peak']:.0f} MB; "
+      f"in each solve, the Cholesky of M that checks it: {float(s['mass_check']):.2f} s")
 print(f"{'method':<21} {'eigen solve [s]':>20} {'process wall [s]':>20} {'solve peak':>10} "
       f"{'solver own':>10}  max |df|/f")
 for label in ("spectra+cholmod", "slepc+mumps"):
