@@ -51,18 +51,20 @@ void check(PetscErrorCode code, const std::string& who, const char* what) {
                        std::to_string(static_cast<int>(code)) + ")");
 }
 
-// A sequential AIJ matrix over a row-major copy of a symmetric SpMat; PETSc uses the copy's
-// arrays in place, so both live (and die) together.
+// A sequential AIJ matrix over a row-major copy of a symmetric sparse matrix (an SpMat or an
+// expression of them, explicit zeros kept); PETSc uses the copy's arrays in place, so both
+// live (and die) together.
 struct PetscMatrix {
   Eigen::SparseMatrix<PetscScalar, Eigen::RowMajor, PetscInt> csr;
   ::Mat mat = nullptr;
 
-  PetscMatrix(const SpMat& A, const std::string& who) : csr(A) {
+  template <typename Expression>
+  PetscMatrix(const Expression& A, const std::string& who) : csr(A) {
     csr.makeCompressed();
-    const auto n = static_cast<PetscInt>(A.rows());
-    linsolve::petsc::check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, csr.outerIndexPtr(),
-                                                     csr.innerIndexPtr(), csr.valuePtr(), &mat),
-                           who, "MatCreateSeqAIJWithArrays");
+    const auto n = static_cast<PetscInt>(csr.rows());
+    check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, csr.outerIndexPtr(), csr.innerIndexPtr(),
+                                    csr.valuePtr(), &mat),
+          who, "MatCreateSeqAIJWithArrays");
     // Symmetric for good: PCCHOLESKY may factor K - sigma M (and MUMPS take one triangle).
     check(MatSetOption(mat, MAT_SYMMETRIC, PETSC_TRUE), who, "MatSetOption");
     check(MatSetOption(mat, MAT_SYMMETRY_ETERNAL, PETSC_TRUE), who, "MatSetOption");
@@ -142,7 +144,9 @@ EigenResult solve_slepc(const SpMat& K, const SpMat& M, int count, const EigenOp
     throw NumericalError(who + " eigen: mass matrix is not positive definite");
   initialize_slepc();
 
-  const PetscMatrix Kp(K, who), Mp(M, who);
+  // K stored on the union of both patterns (explicit zeros where only M has entries): the ST
+  // forms K - sigma M by one MatAXPY on K's pattern (SUBSET_NONZERO_PATTERN).
+  const PetscMatrix Kp(K + 0.0 * M, who), Mp(M, who);
   EpsHandle h;
   const Eigen::Index n = K.rows();
   const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * count + 1, 20));
@@ -156,11 +160,15 @@ EigenResult solve_slepc(const SpMat& K, const SpMat& M, int count, const EigenOp
   check(EPSSetTolerances(h.eps, options.tolerance, 1000), who, "EPSSetTolerances");
   check(EPSSetWhichEigenpairs(h.eps, EPS_TARGET_MAGNITUDE), who, "EPSSetWhichEigenpairs");
   check(EPSSetTarget(h.eps, options.shift), who, "EPSSetTarget");
+  // Purification (one more solve per eigenvector) removes components in M's null space; M is
+  // positive definite here (checked above), as Spectra's path assumes too.
+  check(EPSSetPurify(h.eps, PETSC_FALSE), who, "EPSSetPurify");
   ST st = nullptr;
   KSP ksp = nullptr;
   PC pc = nullptr;
   check(EPSGetST(h.eps, &st), who, "EPSGetST");
   check(STSetType(st, STSINVERT), who, "STSetType");
+  check(STSetMatStructure(st, SUBSET_NONZERO_PATTERN), who, "STSetMatStructure");
   check(STGetKSP(st, &ksp), who, "STGetKSP");
   check(KSPSetType(ksp, KSPPREONLY), who, "KSPSetType");
   check(KSPGetPC(ksp, &pc), who, "KSPGetPC");
