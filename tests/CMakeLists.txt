@@ -21,7 +21,7 @@ set(hygear_own_translation_unit
     verification/ring/test_solid_rim_coupled.cpp verification/shafts/test_supports.cpp)
 
 # Test folders whose tests start MPI (through PETSc or sweep --mpi).
-set(hygear_mpi_test_dirs unit/linsolve unit/modal cli/transient cli/sweep)
+set(hygear_mpi_test_dirs unit/linsolve unit/modal cli/modal cli/transient cli/sweep)
 
 function(hygear_test_dir kind dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${dir}/*.cpp)

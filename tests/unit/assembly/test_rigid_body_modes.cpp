@@ -61,7 +61,8 @@ TEST_CASE("rigid-body modes of plane-stress and 3-D solid rims in a planetary ge
       const std::string rim = "flexible_rings:\n  - body: ring\n    rim: " +
                               std::string(dim == 3 ? "solid" : "plane_stress") +
                               "\n    mesh: " + script.file(args) +
-                              "\n    face_width: 0.02\n    foundation: {radial: 1.0e9, tangential: 1.0e9, axial: 1.0e9}\n";
+                              "\n    face_width: 0.02\n    foundation: {radial: 1.0e9, tangential: "
+                              "1.0e9, axial: 1.0e9}\n";
       const GearSystem s(
           test::case_from_yaml(test::lin_parker_loaded(false, "full") + rim, {"model.ring=fe"})
               .model);
