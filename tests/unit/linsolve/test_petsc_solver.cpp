@@ -5,12 +5,12 @@
 #include <petsclog.h>
 
 #include <catch2/catch.hpp>
-#include <random>
 #include <vector>
 
 #include "core/errors.hpp"
 #include "linsolve/petsc/petsc_solver.hpp"
 #include "linsolve/sparse_solver.hpp"
+#include "support/random_vector.hpp"
 
 using hygear::Mat;
 using hygear::NumericalError;
@@ -19,6 +19,7 @@ using hygear::Vec;
 using hygear::linsolve::make_solver;
 using hygear::linsolve::PetscSolver;
 using hygear::linsolve::set_petsc_options;
+using hygear::test::random_vector;
 
 namespace {
 
@@ -46,14 +47,6 @@ SpMat grid_operator(int m, double c) {
   return A;
 }
 
-Vec random_rhs(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Vec v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
-}
-
 Vec solve_with(hygear::linsolve::SparseSolver& s, const SpMat& A, const Vec& b) {
   s.analyze_pattern(A);
   s.factorize(A);
@@ -65,7 +58,7 @@ Vec solve_with(hygear::linsolve::SparseSolver& s, const SpMat& A, const Vec& b) 
 TEST_CASE("petsc: CG with GAMG chosen by prefixed options agrees with MUMPS and CHOLMOD",
           "[linsolve][petsc]") {
   const SpMat A = grid_operator(14, 0.0);  // 2744 unknowns, SPD
-  const Vec b = random_rhs(static_cast<int>(A.rows()), 1);
+  const Vec b = random_vector(static_cast<int>(A.rows()), 1);
   set_petsc_options("-amg_ksp_type cg -amg_pc_type gamg -amg_ksp_rtol 1e-13");
   PetscSolver amg("amg_");
   const Vec x_amg = solve_with(amg, A, b);
@@ -91,7 +84,7 @@ TEST_CASE("petsc: CG with GAMG chosen by prefixed options agrees with MUMPS and 
 TEST_CASE("petsc: GMRES with hypre BoomerAMG solves a non-symmetric system like UMFPACK",
           "[linsolve][petsc]") {
   const SpMat A = grid_operator(12, 0.8);
-  const Vec b = random_rhs(static_cast<int>(A.rows()), 2);
+  const Vec b = random_vector(static_cast<int>(A.rows()), 2);
   set_petsc_options(
       "-hyp_ksp_type gmres -hyp_pc_type hypre -hyp_pc_hypre_type boomeramg -hyp_ksp_rtol 1e-13");
   PetscSolver hypre("hyp_");
@@ -104,7 +97,7 @@ TEST_CASE("petsc: GMRES with hypre BoomerAMG solves a non-symmetric system like 
 TEST_CASE("petsc: MUMPS analyses a pattern once and refactors on it (PETSc's own event log)",
           "[linsolve][petsc]") {
   const SpMat A = grid_operator(8, 0.3);
-  const Vec b = random_rhs(static_cast<int>(A.rows()), 4);
+  const Vec b = random_vector(static_cast<int>(A.rows()), 4);
   PetscSolver lu;  // starts PETSc; then its event log
   REQUIRE(PetscLogDefaultBegin() == 0);
   const auto count = [](const char* event) {
@@ -128,7 +121,7 @@ TEST_CASE("petsc: MUMPS analyses a pattern once and refactors on it (PETSc's own
 TEST_CASE("petsc: a Krylov solve that does not converge is a NumericalError with the reason",
           "[linsolve][petsc]") {
   const SpMat A = grid_operator(10, 0.0);
-  const Vec b = random_rhs(static_cast<int>(A.rows()), 3);
+  const Vec b = random_vector(static_cast<int>(A.rows()), 3);
   set_petsc_options("-few_ksp_type cg -few_pc_type none -few_ksp_max_it 2");
   PetscSolver few("few_");
   few.analyze_pattern(A);

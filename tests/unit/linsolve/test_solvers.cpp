@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "linsolve/sparse_solver.hpp"
+#include "support/random_vector.hpp"
 
 using hygear::NumericalError;
 using hygear::SpMat;
@@ -16,6 +17,7 @@ using hygear::Triplet;
 using hygear::Vec;
 using hygear::linsolve::make_solver;
 using hygear::linsolve::solver_names;
+using hygear::test::random_vector;
 
 namespace {
 
@@ -54,14 +56,6 @@ SpMat nonsymmetric_matrix(int n, unsigned seed) {
   SpMat A(n, n);
   A.setFromTriplets(t.begin(), t.end());
   return A;
-}
-
-Vec random_vector(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Vec v(n);
-  for (int i = 0; i < n; ++i) v[i] = u(rng);
-  return v;
 }
 
 double relative_residual(const SpMat& A, const Vec& x, const Vec& b) {
