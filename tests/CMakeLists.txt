@@ -20,9 +20,6 @@ set(hygear_own_translation_unit
     verification/ring/test_ring_coupled.cpp
     verification/ring/test_solid_rim_coupled.cpp verification/shafts/test_supports.cpp)
 
-# Test folders whose tests start MPI (through PETSc or sweep --mpi).
-set(hygear_mpi_test_dirs unit/linsolve unit/modal cli/modal cli/transient cli/sweep)
-
 function(hygear_test_dir kind dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${dir}/*.cpp)
   if(NOT _src)
@@ -42,8 +39,17 @@ function(hygear_test_dir kind dir)
   if(DEFINED hygear_test_timeout_${kind}_${dir})
     set(_timeout ${hygear_test_timeout_${kind}_${dir}})
   endif()
+  # A folder starts MPI when a test names PETSc, SLEPc or sweep --mpi, or loops over
+  # linsolve::solver_names() (which holds petsc).
+  set(_starts_mpi OFF)
+  foreach(_file ${_src})
+    file(READ ${_file} _text)
+    if(_text MATCHES "solver_names\\(\\)|petsc|slepc|--mpi")
+      set(_starts_mpi ON)
+    endif()
+  endforeach()
   set(_env)
-  if(HYGEAR_SANITIZE AND HYGEAR_USE_PETSC AND "${kind}/${dir}" IN_LIST hygear_mpi_test_dirs)
+  if(HYGEAR_SANITIZE AND HYGEAR_USE_PETSC AND _starts_mpi)
     # These start MPI (the petsc solver, sweep --mpi). OpenMPI keeps its start-up allocations
     # to the end; tests/lsan.supp names its libraries, which only LeakSanitizer's slow unwinder
     # reaches through libc's frames (the fast one stops there and reports them as leaks).
