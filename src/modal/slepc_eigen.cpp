@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 #include "linsolve/petsc/petsc_context.hpp"  // initialize()
@@ -51,19 +52,29 @@ void check(PetscErrorCode code, const std::string& who, const char* what) {
                        std::to_string(static_cast<int>(code)) + ")");
 }
 
-// A sequential AIJ matrix over a row-major copy of a symmetric sparse matrix (an SpMat or an
-// expression of them, explicit zeros kept); PETSc uses the copy's arrays in place, so both
-// live (and die) together.
+// A sequential AIJ matrix over a copy of a symmetric SpMat's arrays: compressed column storage
+// of a symmetric matrix is its compressed row storage (to the symmetry check's tolerance), so
+// the copy needs no transposition. PETSc uses the copy in place: both live and die together.
 struct PetscMatrix {
-  Eigen::SparseMatrix<PetscScalar, Eigen::RowMajor, PetscInt> csr;
+  std::vector<PetscInt> row_ptr, col;
+  std::vector<PetscScalar> val;
   ::Mat mat = nullptr;
 
-  template <typename Expression>
-  PetscMatrix(const Expression& A, const std::string& who) : csr(A) {
-    csr.makeCompressed();
-    const auto n = static_cast<PetscInt>(csr.rows());
-    check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, csr.outerIndexPtr(), csr.innerIndexPtr(),
-                                    csr.valuePtr(), &mat),
+  PetscMatrix(const SpMat& A, const std::string& who) {
+    const SpMat* a = &A;
+    SpMat compressed;
+    if (!A.isCompressed()) {
+      compressed = A;
+      compressed.makeCompressed();
+      a = &compressed;
+    }
+    const auto n = static_cast<PetscInt>(a->rows());
+    const auto nnz = static_cast<std::size_t>(a->nonZeros());
+    row_ptr.assign(a->outerIndexPtr(), a->outerIndexPtr() + n + 1);
+    col.assign(a->innerIndexPtr(), a->innerIndexPtr() + nnz);
+    val.assign(a->valuePtr(), a->valuePtr() + nnz);
+    check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, row_ptr.data(), col.data(), val.data(),
+                                    &mat),
           who, "MatCreateSeqAIJWithArrays");
     // Symmetric for good: PCCHOLESKY may factor K - sigma M (and MUMPS take one triangle).
     check(MatSetOption(mat, MAT_SYMMETRIC, PETSC_TRUE), who, "MatSetOption");
@@ -75,6 +86,18 @@ struct PetscMatrix {
   PetscMatrix(const PetscMatrix&) = delete;
   PetscMatrix& operator=(const PetscMatrix&) = delete;
 };
+
+// True when every stored entry of M has a stored place in K (both compressed, sorted columns).
+bool pattern_contains(const SpMat& K, const SpMat& M) {
+  for (Eigen::Index j = 0; j < M.outerSize(); ++j) {
+    SpMat::InnerIterator k(K, j);
+    for (SpMat::InnerIterator m(M, j); m; ++m) {
+      while (k && k.index() < m.index()) ++k;
+      if (!k || k.index() != m.index()) return false;
+    }
+  }
+  return true;
+}
 
 struct EpsHandle {
   EPS eps = nullptr;
@@ -144,9 +167,12 @@ EigenResult solve_slepc(const SpMat& K, const SpMat& M, int count, const EigenOp
     throw NumericalError(who + " eigen: mass matrix is not positive definite");
   initialize_slepc();
 
-  // K stored on the union of both patterns (explicit zeros where only M has entries): the ST
-  // forms K - sigma M by one MatAXPY on K's pattern (SUBSET_NONZERO_PATTERN).
-  const PetscMatrix Kp(K + 0.0 * M, who), Mp(M, who);
+  // K stored on the union of both patterns (explicit zeros where only M has entries), so that
+  // the ST forms K - sigma M by one MatAXPY on K's pattern (SUBSET_NONZERO_PATTERN).
+  const bool contains = K.isCompressed() && M.isCompressed() && pattern_contains(K, M);
+  SpMat union_pattern;
+  if (!contains) union_pattern = K + 0.0 * M;
+  const PetscMatrix Kp(contains ? K : union_pattern, who), Mp(M, who);
   EpsHandle h;
   const Eigen::Index n = K.rows();
   const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * count + 1, 20));

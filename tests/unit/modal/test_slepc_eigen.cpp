@@ -208,6 +208,23 @@ TEST_CASE("slepc through compute_modes, method auto with the petsc solver, and f
   CHECK_THROWS_WITH(solve_generalized(p.K, M, options(EigenMethod::Slepc, 5)),
                     Catch::Contains("slepc") && Catch::Contains("not positive definite"));
 
+  // M coupling DOFs that K does not (K on the union of the patterns): the same as dense
+  {
+    const int n = 30;
+    std::vector<hygear::Triplet> tk, tm;
+    for (int i = 0; i < n; ++i) {
+      tk.emplace_back(i, i, 1.0e3 * (1 + i));
+      tm.emplace_back(i, i, 2.0);
+      if (i + 1 < n) tm.emplace_back(i, i + 1, 0.5), tm.emplace_back(i + 1, i, 0.5);
+    }
+    SpMat Kd(n, n), Mt(n, n);
+    Kd.setFromTriplets(tk.begin(), tk.end());
+    Mt.setFromTriplets(tm.begin(), tm.end());
+    const EigenResult d = solve_generalized(Kd, Mt, options(EigenMethod::Dense, 0));
+    const EigenResult s = solve_generalized(Kd, Mt, options(EigenMethod::Slepc, 10));
+    check_against(s, d, Mt, 1e-10, 1e-10, 1e-7);
+  }
+
   // the analysis maps the case's method slepc onto it
   const hygear::GearSystem system(
       hygear::test::case_from_yaml(hygear::test::lin_parker_loaded(false, "planar")).model);
