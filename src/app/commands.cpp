@@ -360,17 +360,29 @@ std::vector<std::string> transient_arguments(const TransientOptions& to) {
 
 int run_command(Command command, const CommonOptions& opt) {
   try {
-    if (command != Command::Sweep && parallel::launched_size() > 1)
-      throw InputError("command line", 0, "mpirun -np",
-                       "a single hygear run is not distributed over MPI ranks yet: every rank "
-                       "would compute and write the whole model; start it with one rank (or "
-                       "none), or spread a sweep's points over ranks with `hygear sweep --mpi`");
     if (!opt.transient.petsc_options.empty() && command != Command::Sweep)
       try {  // sweeps pass them on to their points
         linsolve::set_petsc_options(opt.transient.petsc_options);
       } catch (const std::invalid_argument& e) {
         throw InputError("command line", 0, "--petsc-options", e.what());
       }
+    // One run on several ranks: rank 0 runs the command and the others serve its petsc
+    // solvers' solves until it finishes (doc/petsc.md).
+    const bool several_ranks = command != Command::Sweep && parallel::launched_size() > 1;
+    if (several_ranks) try {
+        if (linsolve::serve_shared_solves()) return 0;
+      } catch (const std::invalid_argument& e) {
+        throw InputError("command line", 0, "mpirun -np", e.what());
+      }
+    if (several_ranks) {
+      const int code = execute(command, opt);
+      if (linsolve::shared_solver_count() == 0)
+        std::cerr << "note: " << parallel::size()
+                  << " MPI ranks, but no linear solve used PETSc, so rank 0 did all the work; "
+                     "shared solves need the petsc solver (`--solver petsc` for transient and "
+                     "run, `solver: petsc` in analyses.static or analyses.modal)\n";
+      return code;
+    }
     if (command == Command::Sweep) return run_sweep(opt);
     return execute(command, opt);
   } catch (const InputError& e) {

@@ -10,6 +10,7 @@
 #if HYGEAR_HAVE_PETSC
 #include "linsolve/petsc/petsc_context.hpp"
 #include "linsolve/petsc/petsc_solver.hpp"
+#include "linsolve/petsc/solve_service.hpp"
 #endif
 
 namespace hygear::linsolve {
@@ -29,6 +30,24 @@ void set_petsc_options(const std::string& options) {
   throw std::invalid_argument(
       "this build has no PETSc (HYGEAR_WITH_PETSC=OFF), so '" + options +
       "' cannot apply; install PETSc (scripts/install-deps.sh) and rebuild");
+#endif
+}
+
+bool serve_shared_solves() {
+#if HYGEAR_HAVE_PETSC
+  return petsc::share_solves();
+#else
+  throw std::invalid_argument(
+      "this build has no PETSc (HYGEAR_WITH_PETSC=OFF): a run cannot share its solves among "
+      "MPI ranks; install PETSc (scripts/install-deps.sh) and rebuild");
+#endif
+}
+
+int shared_solver_count() {
+#if HYGEAR_HAVE_PETSC
+  return petsc::shared_solver_count();
+#else
+  return 0;
 #endif
 }
 

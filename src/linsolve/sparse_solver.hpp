@@ -54,6 +54,16 @@ std::vector<std::string> solver_names();
 /// std::invalid_argument when PETSc rejects them or the build has no PETSc.
 void set_petsc_options(const std::string& options);
 
+/// One run on several MPI ranks (`mpirun -np K hygear ... --solver petsc`): every rank calls
+/// this once, before the command. Rank 0 returns false and runs the command; each petsc solver
+/// it creates then spreads its matrix's rows, factorisation and solves over all ranks. The
+/// other ranks serve those solves until rank 0 finishes, then return true. With one rank it
+/// returns false. Throws std::invalid_argument in builds without PETSc.
+bool serve_shared_solves();
+
+/// Rank 0 of a run whose solves are shared: the petsc solvers created so far (0 elsewhere).
+int shared_solver_count();
+
 /// Creates a backend by name; throws std::invalid_argument listing the valid names otherwise.
 std::unique_ptr<SparseSolver> make_solver(const std::string& name);
 

@@ -1,38 +1,14 @@
 #include "linsolve/petsc/petsc_solver.hpp"
 
-#include <petscksp.h>
-
 #include <Eigen/QR>
 #include <algorithm>
 #include <string>
 #include <vector>
 
-#include "linsolve/petsc/petsc_context.hpp"
+#include "linsolve/petsc/ksp_engine.hpp"
+#include "linsolve/petsc/solve_service.hpp"
 
 namespace hygear::linsolve {
-
-namespace {
-
-std::string failed_reason_text(PCFailedReason r) {
-  switch (r) {
-    case PC_FACTOR_STRUCT_ZEROPIVOT:
-      return "structurally zero pivot";
-    case PC_FACTOR_NUMERIC_ZEROPIVOT:
-      return "matrix is singular (zero pivot)";
-    case PC_FACTOR_OUTMEMORY:
-      return "out of memory in the factorisation";
-    case PC_FACTOR_OTHER:
-      return "factorisation failed";
-    case PC_INCONSISTENT_RHS:
-      return "inconsistent right-hand side";
-    case PC_SUBPC_ERROR:
-      return "a sub-preconditioner failed";
-    default:
-      return "preconditioner set-up failed (reason " + std::to_string(static_cast<int>(r)) + ")";
-  }
-}
-
-}  // namespace
 
 struct PetscSolver::Impl {
   // CSR copy of the CSC input: row_ptr/col of A's pattern, csr_of[k] = the CSR slot of A's
@@ -40,24 +16,13 @@ struct PetscSolver::Impl {
   std::vector<PetscInt> row_ptr, col;
   std::vector<PetscScalar> val;
   std::vector<PetscInt> csr_of;
-  ::Mat matrix = nullptr;
-  KSP ksp = nullptr;
-  ::Vec b = nullptr, x = nullptr;  ///< array-less vectors: the caller's arrays are placed in
-  bool direct = true;              ///< KSPPREONLY with a factorisation (else iterative)
-  std::string prefix;              ///< PETSc options prefix
-  hygear::Mat near_null;           ///< orthonormal columns, or empty
-  int block_size = 1;
-
-  ~Impl() { destroy(); }
-  void destroy_ksp() {
-    if (ksp) KSPDestroy(&ksp);
-  }
-  void destroy() {
-    destroy_ksp();
-    if (matrix) MatDestroy(&matrix);
-    if (b) VecDestroy(&b);
-    if (x) VecDestroy(&x);
-  }
+  std::vector<PetscScalar> near_null;  ///< n x k, orthonormal columns, column-major
+  int null_count = 0, block_size = 1;
+  std::string prefix;
+  // One of them: this process's own solver, or (rank 0 of `mpirun -np K`, K > 1) the handle
+  // on a solver spread over all ranks (linsolve/petsc/solve_service.hpp).
+  std::unique_ptr<petsc::KspEngine> local;
+  std::unique_ptr<petsc::SharedSolver> shared;
 };
 
 PetscSolver::PetscSolver(std::string options_prefix) : impl_(std::make_unique<Impl>()) {
@@ -69,13 +34,14 @@ PetscSolver::~PetscSolver() = default;
 void PetscSolver::set_near_null_space(const Mat& modes, int block_size) {
   // MatNullSpaceCreate wants orthonormal vectors: the thin Q of a QR factorisation.
   const Eigen::HouseholderQR<Mat> qr(modes);
-  impl_->near_null = qr.householderQ() * Mat::Identity(modes.rows(), modes.cols());
+  const Mat q = qr.householderQ() * Mat::Identity(modes.rows(), modes.cols());
+  impl_->near_null.assign(q.data(), q.data() + q.size());
+  impl_->null_count = static_cast<int>(q.cols());
   impl_->block_size = std::max(1, block_size);
 }
 
 void PetscSolver::do_analyze(const SpMat& A) {
   Impl& m = *impl_;
-  m.destroy();
   const auto n = static_cast<PetscInt>(A.rows());
   const auto nnz = static_cast<std::size_t>(A.nonZeros());
   m.row_ptr.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -91,110 +57,36 @@ void PetscSolver::do_analyze(const SpMat& A) {
       m.col[slot] = j;
       m.csr_of[k] = slot;
     }
-  petsc::check(MatCreateSeqAIJWithArrays(PETSC_COMM_SELF, n, n, m.row_ptr.data(), m.col.data(),
-                                         m.val.data(), &m.matrix),
-               name(), "MatCreateSeqAIJWithArrays");
-  if (m.block_size > 1 && n % m.block_size == 0)
-    petsc::check(MatSetBlockSize(m.matrix, m.block_size), name(), "MatSetBlockSize");
-  if (m.near_null.rows() == n && m.near_null.cols() > 0) {
-    std::vector<::Vec> vectors(static_cast<std::size_t>(m.near_null.cols()));
-    for (Eigen::Index c = 0; c < m.near_null.cols(); ++c) {
-      ::Vec& v = vectors[static_cast<std::size_t>(c)];
-      petsc::check(VecCreateSeq(PETSC_COMM_SELF, n, &v), name(), "VecCreateSeq");
-      PetscScalar* data = nullptr;
-      VecGetArray(v, &data);
-      std::copy(m.near_null.col(c).data(), m.near_null.col(c).data() + n, data);
-      VecRestoreArray(v, &data);
-    }
-    MatNullSpace space = nullptr;
-    petsc::check(MatNullSpaceCreate(PETSC_COMM_SELF, PETSC_FALSE,
-                                    static_cast<PetscInt>(vectors.size()), vectors.data(), &space),
-                 name(), "MatNullSpaceCreate");
-    petsc::check(MatSetNearNullSpace(m.matrix, space), name(), "MatSetNearNullSpace");
-    MatNullSpaceDestroy(&space);  // the matrix keeps its reference
-    for (::Vec& v : vectors) VecDestroy(&v);
+  const bool null_fits = static_cast<PetscInt>(m.near_null.size()) == n * m.null_count;
+  const std::vector<PetscScalar> none;
+  const int null_count = null_fits ? m.null_count : 0;
+  if (petsc::solves_are_shared()) {
+    if (!m.shared) m.shared = std::make_unique<petsc::SharedSolver>(name(), m.prefix);
+    m.shared->set_pattern(n, m.row_ptr, m.col, null_fits ? m.near_null : none, null_count,
+                          m.block_size);
+  } else {
+    if (!m.local) m.local = std::make_unique<petsc::KspEngine>(PETSC_COMM_SELF, name(), m.prefix);
+    m.local->set_pattern(n, m.row_ptr, m.col, null_fits ? m.near_null : none, null_count,
+                         m.block_size);
   }
-  petsc::check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n, nullptr, &m.b), name(), "VecCreate");
-  petsc::check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n, nullptr, &m.x), name(), "VecCreate");
 }
 
 void PetscSolver::do_factorize(const SpMat& A) {
   Impl& m = *impl_;
-  // Values written through MatSeqAIJGetArray/RestoreArray: PETSc then knows they changed and
-  // the PC refactors (reusing MUMPS's symbolic analysis, the pattern being the same).
-  PetscScalar* values = nullptr;
-  petsc::check(MatSeqAIJGetArray(m.matrix, &values), name(), "MatSeqAIJGetArray");
   const auto nnz = static_cast<std::size_t>(A.nonZeros());
-  for (std::size_t k = 0; k < nnz; ++k) values[m.csr_of[k]] = A.valuePtr()[k];
-  petsc::check(MatSeqAIJRestoreArray(m.matrix, &values), name(), "MatSeqAIJRestoreArray");
-  if (!m.ksp) {
-    petsc::check(KSPCreate(PETSC_COMM_SELF, &m.ksp), name(), "KSPCreate");
-    petsc::check(KSPSetType(m.ksp, KSPPREONLY), name(), "KSPSetType");
-    PC pc = nullptr;
-    petsc::check(KSPGetPC(m.ksp, &pc), name(), "KSPGetPC");
-    petsc::check(PCSetType(pc, PCLU), name(), "PCSetType");
-    petsc::check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), name(), "PCFactorSetMatSolverType");
-    petsc::check(KSPSetOperators(m.ksp, m.matrix, m.matrix), name(), "KSPSetOperators");
-    if (!m.prefix.empty())
-      petsc::check(KSPSetOptionsPrefix(m.ksp, m.prefix.c_str()), name(), "KSPSetOptionsPrefix");
-    petsc::check(KSPSetFromOptions(m.ksp), name(), "KSPSetFromOptions");  // -ksp_type, -pc_type
-    PCType type = nullptr;
-    petsc::check(PCGetType(pc, &type), name(), "PCGetType");
-    const std::string pc_type = type ? type : "";
-    m.direct = pc_type == PCLU || pc_type == PCCHOLESKY;
-    if (m.direct) {
-      // MUMPS: detect null pivots (ICNTL(24)) so a singular matrix fails here, not in a solve.
-      petsc::check(PCFactorSetUpMatSolverType(pc), name(), "PCFactorSetUpMatSolverType");
-      MatSolverType solver = nullptr;
-      petsc::check(PCFactorGetMatSolverType(pc, &solver), name(), "PCFactorGetMatSolverType");
-      if (solver && std::string(solver) == MATSOLVERMUMPS) {
-        ::Mat F = nullptr;
-        petsc::check(PCFactorGetMatrix(pc, &F), name(), "PCFactorGetMatrix");
-        petsc::check(MatMumpsSetIcntl(F, 24, 1), name(), "MatMumpsSetIcntl");
-      }
-    }
-  } else {
-    petsc::check(KSPSetOperators(m.ksp, m.matrix, m.matrix), name(), "KSPSetOperators");
-  }
-  const PetscErrorCode code = KSPSetUp(m.ksp);
-  PC pc = nullptr;
-  KSPGetPC(m.ksp, &pc);
-  PCFailedReason reason = PC_NOERROR;
-  if (code == 0) PCGetFailedReason(pc, &reason);
-  if (code == 0 && reason == PC_NOERROR && m.direct) {
-    MatSolverType solver = nullptr;
-    PCFactorGetMatSolverType(pc, &solver);
-    if (solver && std::string(solver) == MATSOLVERMUMPS) {
-      ::Mat F = nullptr;
-      PCFactorGetMatrix(pc, &F);
-      PetscInt null_pivots = 0;
-      MatMumpsGetInfog(F, 28, &null_pivots);
-      if (null_pivots > 0) reason = PC_FACTOR_NUMERIC_ZEROPIVOT;
-    }
-  }
-  if (code != 0 || reason != PC_NOERROR) {
-    m.destroy_ksp();  // a failed factor is not reused: the next factorize starts afresh
-    if (code != 0) petsc::check(code, name(), "KSPSetUp (factorisation)");
-    fail(failed_reason_text(reason));
-  }
+  for (std::size_t k = 0; k < nnz; ++k) m.val[m.csr_of[k]] = A.valuePtr()[k];
+  if (m.shared)
+    m.shared->factorize(m.val);
+  else
+    m.local->factorize(m.val.data());
 }
 
 void PetscSolver::do_solve(const Vec& b, Vec& x) const {
   Impl& m = *impl_;
-  petsc::check(VecPlaceArray(m.b, const_cast<PetscScalar*>(b.data())), name(), "VecPlaceArray");
-  petsc::check(VecPlaceArray(m.x, x.data()), name(), "VecPlaceArray");
-  const PetscErrorCode code = KSPSolve(m.ksp, m.b, m.x);
-  VecResetArray(m.b);
-  VecResetArray(m.x);
-  petsc::check(code, name(), "KSPSolve");
-  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
-  KSPGetConvergedReason(m.ksp, &reason);
-  if (reason < 0) {
-    PetscInt its = 0;
-    KSPGetIterationNumber(m.ksp, &its);
-    fail(std::string("the linear solve diverged (") + KSPConvergedReasons[reason] + " after " +
-         std::to_string(its) + " iterations)");
-  }
+  if (m.shared)
+    m.shared->solve(b.data(), x.data());
+  else
+    m.local->solve(b.data(), x.data());
 }
 
 }  // namespace hygear::linsolve

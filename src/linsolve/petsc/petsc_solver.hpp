@@ -1,5 +1,6 @@
 #pragma once
-// PETSc backend (`--solver petsc`): a KSP on a sequential AIJ copy of the matrix. By default
+// PETSc backend (`--solver petsc`): a KSP on a copy of the matrix (linsolve/petsc/ksp_engine.hpp;
+// its rows spread over the ranks of `mpirun -np K`, linsolve/petsc/solve_service.hpp). By default
 // a direct solve, KSPPREONLY + PCLU with MUMPS (Amestoy et al., SIAM J. Matrix Anal. Appl.
 // 23(1), 2001): the symbolic factorisation is done once per pattern and reused by every
 // numeric one. Any PETSc option given by PETSC_OPTIONS or --petsc-options replaces it, e.g.

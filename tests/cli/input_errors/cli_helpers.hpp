@@ -80,11 +80,13 @@ struct CliResult {
   std::string command;  ///< as run, for failure messages
 };
 
-/// Runs `hygear args...` with stdout and stderr captured in files of scratch.
-inline CliResult run_cli(const std::vector<std::string>& args, const TempDir& scratch) {
+/// Runs `launcher hygear args...` (launcher: e.g. "mpirun -np 2 ...", or empty) with stdout and
+/// stderr captured in files of scratch.
+inline CliResult run_cli_under(const std::string& launcher, const std::vector<std::string>& args,
+                               const TempDir& scratch) {
   CliResult r;
   const std::string out_file = scratch / "cli-stdout.txt", err_file = scratch / "cli-stderr.txt";
-  std::string cmd = shell_quote(HYGEAR_CLI);
+  std::string cmd = (launcher.empty() ? "" : launcher + " ") + shell_quote(HYGEAR_CLI);
   for (const std::string& a : args) cmd += " " + shell_quote(a);
   r.command = cmd;
   cmd += " >" + shell_quote(out_file) + " 2>" + shell_quote(err_file);
@@ -96,6 +98,11 @@ inline CliResult run_cli(const std::vector<std::string>& args, const TempDir& sc
   r.out = read_text(out_file);
   r.err = read_text(err_file);
   return r;
+}
+
+/// Runs `hygear args...` with stdout and stderr captured in files of scratch.
+inline CliResult run_cli(const std::vector<std::string>& args, const TempDir& scratch) {
+  return run_cli_under("", args, scratch);
 }
 
 /// Number of lines in text (a last line without '\n' counts).

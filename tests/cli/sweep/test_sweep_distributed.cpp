@@ -17,8 +17,11 @@
 
 #include "cli/input_errors/cli_helpers.hpp"
 #include "support/gear_pair_case.hpp"
+#include "support/mpirun.hpp"
 
 using namespace hygear_cli_test;
+using hygear::test::mpi_missing;
+using hygear::test::mpirun;
 
 namespace {
 
@@ -64,24 +67,6 @@ std::string quoted(const std::vector<std::string>& words) {
   std::string line;
   for (const std::string& w : words) line += (line.empty() ? "" : " ") + shell_quote(w);
   return line;
-}
-
-// mpirun for the tests: two ranks on a 2-core machine that may run other tests too
-// (--oversubscribe), unbound, and as root where the tests run as root.
-std::string mpirun(int ranks) {
-  std::string m = "mpirun -np " + std::to_string(ranks) + " --oversubscribe --bind-to none";
-  if (::geteuid() == 0) m += " --allow-run-as-root";
-  return m;
-}
-
-// Why an MPI test cannot run here, or empty.
-std::string mpi_missing() {
-#if !HYGEAR_HAVE_MPI
-  return "this build has no MPI (HYGEAR_WITH_PETSC=OFF)";
-#else
-  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) return "mpirun is not installed";
-  return "";
-#endif
 }
 
 // summary.json's points (ids, values, status, results), the part that does not depend on how

@@ -1,7 +1,8 @@
 // `--solver petsc` end to end (doc/petsc.md): the transient of the bundled gearbox with its FE
 // ring gives the SuiteSparse path's time series, PETSc options reach the solver, a Krylov solve
-// that does not converge stops the run with exit 3 naming the step and the solver, and a single
-// run started with several MPI ranks is refused instead of being computed once per rank.
+// that does not converge stops the run with exit 3 naming the step and the solver; and under
+// `mpirun -np 1` and `-np 2` (the solves shared among the ranks) the transient, the statics and
+// the modes are the serial solvers' (issue 13, item 6).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/input_errors/cli_helpers.hpp"
+#include "support/mpirun.hpp"
 
 using namespace hygear_cli_test;
 
@@ -16,14 +18,16 @@ namespace {
 
 const std::string kRingGearbox = std::string(HYGEAR_SOURCE_DIR) + "/cases/wtg-1.5mw";
 
-// Runs 2 ms of the FE-ring gearbox with the given solver arguments; returns the time series.
+// Runs 2 ms of the FE-ring gearbox with the given solver arguments (under launcher, e.g.
+// mpirun, when given); returns the time series.
 std::string ring_transient(const TempDir& dir, const std::string& name,
-                           const std::vector<std::string>& solver_args, CliResult* result) {
+                           const std::vector<std::string>& solver_args, CliResult* result,
+                           const std::string& launcher = "") {
   std::vector<std::string> args = {"transient", kRingGearbox, "--ring", "fe",      "-o",
                                    dir / name,  "--duration", "0.002",  "--quiet", "--vtk-stride",
                                    "0",         "--skip",     "0"};
   args.insert(args.end(), solver_args.begin(), solver_args.end());
-  *result = run_cli(args, dir);
+  *result = run_cli_under(launcher, args, dir);
   return result->exit_code == 0 ? read_text(dir / (name + "/transient_time_series.csv")) : "";
 }
 
@@ -67,6 +71,48 @@ double summary_difference(const std::string& a, const std::string& b) {
     compare(ja["dynamic_load_factor"][mesh], v);
   for (const char* k : {"max_radial_deflection_m", "max_fibre_stress_Pa"})
     compare(ja["rings"][0][k], jb["rings"][0][k]);
+  return worst;
+}
+
+// Runs `hygear <command>` on the FE-ring gearbox with the given extra arguments; the parsed
+// summary.json (null when the run failed).
+nlohmann::json ring_run(const TempDir& dir, const std::string& command, const std::string& name,
+                        const std::vector<std::string>& more, CliResult* result,
+                        const std::string& launcher = "") {
+  std::vector<std::string> args = {command, kRingGearbox, "--ring", "fe", "-o", dir / name, "-q"};
+  args.insert(args.end(), more.begin(), more.end());
+  *result = run_cli_under(launcher, args, dir);
+  if (result->exit_code != 0) return nullptr;
+  return nlohmann::json::parse(read_text(dir / (name + "/summary.json")));
+}
+
+// Largest difference of the static mesh forces, relative to the largest of them.
+double static_force_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  double scale = 0, worst = 0;
+  for (const auto& [mesh, v] : b["static"]["meshes"].items()) {
+    const double x = a["static"]["meshes"][mesh]["force_N"], y = v["force_N"];
+    scale = std::max(scale, std::abs(y));
+    worst = std::max(worst, std::abs(x - y));
+  }
+  REQUIRE(scale > 0);
+  return worst / scale;
+}
+
+// Largest difference of the natural frequencies: relative to each elastic one (1 Hz or more);
+// a rigid-body mode's frequency is round-off around 0 (sqrt of ~1e-9 s^-2), so its eigenvalue
+// (2 pi f)^2 is compared against the largest.
+double frequency_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  const auto& fa = a["modal"]["frequencies_hz"];
+  const auto& fb = b["modal"]["frequencies_hz"];
+  REQUIRE(fa.size() == fb.size());
+  REQUIRE(fb.size() >= 10);
+  const double f_max = fb.back();
+  double worst = 0;
+  for (std::size_t i = 0; i < fb.size(); ++i) {
+    const double x = fa[i], y = fb[i];
+    worst =
+        std::max(worst, y >= 1 ? std::abs(x - y) / y : std::abs(x * x - y * y) / (f_max * f_max));
+  }
   return worst;
 }
 
@@ -122,8 +168,98 @@ TEST_CASE("without PETSc, --solver petsc and --petsc-options are refused", "[cli
 }
 #endif
 
-TEST_CASE("a single run launched on several MPI ranks is refused, naming sweep --mpi",
-          "[cli][transient]") {
+#if HYGEAR_HAVE_PETSC
+TEST_CASE(
+    "petsc on 1 and 2 MPI ranks: the FE-ring transient, statics and modes are the serial "
+    "solvers' to 1e-10",
+    "[cli][transient][petsc][mpi]") {
+  REQUIRE(hygear::test::mpi_missing().empty());
+  TempDir dir;
+  CliResult r;
+  const std::string ref = ring_transient(dir, "umfpack", {"--solver", "umfpack"}, &r);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json static_ref =
+      ring_run(dir, "static", "static-umfpack", {"--set", "analyses.static.solver=umfpack"}, &r);
+  REQUIRE(r.exit_code == 0);
+  const std::vector<std::string> shift_invert = {"--set", "analyses.modal.method=shift-invert"};
+  auto modal_args = [&](const std::string& solver) {
+    std::vector<std::string> a = shift_invert;
+    a.insert(a.end(), {"--set", "analyses.modal.solver=" + solver});
+    return a;
+  };
+  const nlohmann::json modal_ref =
+      ring_run(dir, "modal", "modal-cholmod", modal_args("cholmod"), &r);
+  REQUIRE(r.exit_code == 0);
+  for (int ranks : {1, 2}) {
+    const std::string launcher = hygear::test::mpirun(ranks), tag = std::to_string(ranks);
+    INFO(ranks << " ranks");
+    const std::string mumps =
+        ring_transient(dir, "mumps" + tag, {"--solver", "petsc"}, &r, launcher);
+    INFO(r.command << "\n" << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(largest_relative_difference(ref, mumps) < 1e-9);  // the series has 10 digits
+    CHECK(summary_difference(dir / ("mumps" + tag + "/summary.json"),
+                             dir / "umfpack/summary.json") < 1e-10);
+    CHECK_THAT(r.err, !Catch::Contains("no linear solve used PETSc"));
+    const nlohmann::json st = ring_run(dir, "static", "static" + tag,
+                                       {"--set", "analyses.static.solver=petsc"}, &r, launcher);
+    INFO(r.command << "\n" << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(static_force_difference(st, static_ref) < 1e-10);
+    const nlohmann::json md =
+        ring_run(dir, "modal", "modal" + tag, modal_args("petsc"), &r, launcher);
+    INFO(r.command << "\n" << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(frequency_difference(md, modal_ref) < 1e-10);
+  }
+  // CG + GAMG on the distributed matrix, the rigid-body modes spread with its rows
+  const std::string amg = ring_transient(
+      dir, "amg2",
+      {"--solver", "petsc", "--petsc-options", "-ksp_type cg -pc_type gamg -ksp_rtol 1e-13"}, &r,
+      hygear::test::mpirun(2));
+  INFO(r.command << "\n" << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(largest_relative_difference(ref, amg) < 1e-9);
+  CHECK(summary_difference(dir / "amg2/summary.json", dir / "umfpack/summary.json") < 1e-10);
+}
+
+TEST_CASE("petsc on 2 MPI ranks: a Krylov solve that stops short is exit 3 naming the step",
+          "[cli][transient][petsc][mpi]") {
+  REQUIRE(hygear::test::mpi_missing().empty());
+  TempDir dir;
+  CliResult r;
+  ring_transient(
+      dir, "few",
+      {"--solver", "petsc", "--petsc-options", "-ksp_type cg -pc_type none -ksp_max_it 3"}, &r,
+      hygear::test::mpirun(2));
+  INFO(r.command << "\n" << r.err);
+  CHECK(r.exit_code == 3);
+  CHECK_THAT(r.err, Catch::Contains("before step 1") && Catch::Contains("petsc") &&
+                        Catch::Contains("DIVERGED_ITS"));
+  CHECK_FALSE(fs::exists(dir / "few/summary.json"));
+}
+
+TEST_CASE("2 MPI ranks without the petsc solver: rank 0 runs alone, says so, and writes once",
+          "[cli][transient][mpi]") {
+  REQUIRE(hygear::test::mpi_missing().empty());
+  TempDir dir;
+  CliResult r;
+  const std::string ref = ring_transient(dir, "serial", {"--solver", "umfpack"}, &r);
+  REQUIRE(r.exit_code == 0);
+  const std::string two =
+      ring_transient(dir, "two", {"--solver", "umfpack"}, &r, hygear::test::mpirun(2));
+  INFO(r.command << "\n" << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("no linear solve used PETSc"));
+  CHECK(two == ref);        // the same solver on rank 0: bit for bit
+  std::size_t results = 0;  // the closing line, printed by rank 0 alone
+  for (std::size_t at = r.out.find("results in"); at != std::string::npos;
+       at = r.out.find("results in", at + 1))
+    ++results;
+  CHECK(results == 1);
+}
+#else
+TEST_CASE("without PETSc, a run launched on several MPI ranks is refused", "[cli][transient]") {
   TempDir dir;
   ::setenv("OMPI_COMM_WORLD_SIZE", "2", 1);  // what mpirun -np 2 sets for each rank
   CliResult r;
@@ -131,6 +267,7 @@ TEST_CASE("a single run launched on several MPI ranks is refused, naming sweep -
   ::unsetenv("OMPI_COMM_WORLD_SIZE");
   INFO(r.command << "\n" << r.err);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("sweep --mpi"));
+  CHECK_THAT(r.err, Catch::Contains("HYGEAR_WITH_PETSC"));
   CHECK_FALSE(fs::exists(dir / "mpi"));
 }
+#endif
