@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "linsolve/petsc/petsc_context.hpp"
+#include "linsolve/petsc/row_partition.hpp"
 #include "parallel/mpi_session.hpp"
 
 namespace hygear::linsolve::petsc {
@@ -207,20 +208,24 @@ void SharedSolver::set_pattern(PetscInt n, const std::vector<PetscInt>& row_ptr,
                                int block_size) {
   const Service& s = service();
   const auto ranks = static_cast<std::size_t>(s.size);
-  // Consecutive blocks of nodes (of block_size unknowns), as even as they come.
+  // The rows renumbered part by part (PETSc's partitioner), so that each rank's is a block.
   const int bs = block_size > 1 && n % block_size == 0 ? block_size : 1;
-  const long long nodes = n / bs;
-  first_row_.assign(ranks + 1, 0);
-  for (std::size_t r = 0; r <= ranks; ++r)
-    first_row_[r] = static_cast<int>(bs * (nodes * static_cast<long long>(r) / s.size));
+  RowPartition partition = partition_rows(n, row_ptr, col, bs, s.size, who_);
+  std::vector<PetscInt> new_ptr, new_col;
+  renumber_pattern(partition, row_ptr, col, new_ptr, new_col, slot_of_);
+  old_of_new_ = std::move(partition.old_of_new);
+  first_row_ = std::move(partition.first_row);
+  values_.assign(new_col.size(), 0.0);
+  b_.assign(static_cast<std::size_t>(n), 0.0);
+  x_.assign(static_cast<std::size_t>(n), 0.0);
   row_count_.assign(ranks, 0);
   nnz_count_.assign(ranks, 0);
   nnz_first_.assign(ranks, 0);
   for (std::size_t r = 0; r < ranks; ++r) {
     row_count_[r] = first_row_[r + 1] - first_row_[r];
-    nnz_first_[r] = static_cast<int>(row_ptr[static_cast<std::size_t>(first_row_[r])]);
+    nnz_first_[r] = static_cast<int>(new_ptr[static_cast<std::size_t>(first_row_[r])]);
     nnz_count_[r] =
-        static_cast<int>(row_ptr[static_cast<std::size_t>(first_row_[r + 1])]) - nnz_first_[r];
+        static_cast<int>(new_ptr[static_cast<std::size_t>(first_row_[r + 1])]) - nnz_first_[r];
   }
   // Each rank's row pointers start at 0 (m + 1 of them), its near-null rows column by column.
   std::vector<PetscInt> local_ptr;
@@ -230,24 +235,24 @@ void SharedSolver::set_pattern(PetscInt n, const std::vector<PetscInt>& row_ptr,
     ptr_first[r] = static_cast<int>(local_ptr.size());
     ptr_count[r] = row_count_[r] + 1;
     for (int i = first_row_[r]; i <= first_row_[r + 1]; ++i)
-      local_ptr.push_back(row_ptr[static_cast<std::size_t>(i)] - nnz_first_[r]);
+      local_ptr.push_back(new_ptr[static_cast<std::size_t>(i)] - nnz_first_[r]);
     null_first[r] = static_cast<int>(local_null.size());
     null_count_of[r] = row_count_[r] * null_count;
     for (int c = 0; c < null_count; ++c)
       for (int i = first_row_[r]; i < first_row_[r + 1]; ++i)
-        local_null.push_back(near_null[static_cast<std::size_t>(c) * n + i]);
+        local_null.push_back(near_null[static_cast<std::size_t>(c) * n + old_of_new_[i]]);
   }
   const long long packed = (static_cast<long long>(null_count) << 16) | bs;
   broadcast({kPattern, id_, n, packed});
   std::vector<PetscInt> unused_int;
   std::vector<PetscScalar> unused_scalar;
   scatter(local_ptr.data(), ptr_first, ptr_count, unused_int, MPIU_INT);
-  scatter(col.data(), nnz_first_, nnz_count_, unused_int, MPIU_INT);
+  scatter(new_col.data(), nnz_first_, nnz_count_, unused_int, MPIU_INT);
   scatter(local_null.data(), null_first, null_count_of, unused_scalar, MPIU_SCALAR);
   agree(attempt([&] {
     engine_->set_pattern(
         n, std::vector<PetscInt>(local_ptr.begin(), local_ptr.begin() + ptr_count[0]),
-        std::vector<PetscInt>(col.begin(), col.begin() + nnz_count_[0]),
+        std::vector<PetscInt>(new_col.begin(), new_col.begin() + nnz_count_[0]),
         std::vector<PetscScalar>(local_null.begin(), local_null.begin() + null_count_of[0]),
         null_count, bs);
   }));
@@ -255,19 +260,22 @@ void SharedSolver::set_pattern(PetscInt n, const std::vector<PetscInt>& row_ptr,
 
 void SharedSolver::factorize(const std::vector<PetscScalar>& values) {
   broadcast({kFactorize, id_, 0, 0});
+  for (std::size_t k = 0; k < values_.size(); ++k) values_[k] = values[slot_of_[k]];
   std::vector<PetscScalar> unused;
-  scatter(values.data(), nnz_first_, nnz_count_, unused, MPIU_SCALAR);
-  agree(attempt([&] { engine_->factorize(values.data()); }));
+  scatter(values_.data(), nnz_first_, nnz_count_, unused, MPIU_SCALAR);
+  agree(attempt([&] { engine_->factorize(values_.data()); }));
 }
 
 void SharedSolver::solve(const PetscScalar* b, PetscScalar* x) {
   const Service& s = service();
   broadcast({kSolve, id_, 0, 0});
+  for (std::size_t r = 0; r < b_.size(); ++r) b_[r] = b[old_of_new_[r]];
   std::vector<PetscScalar> unused;
-  scatter(b, first_row_, row_count_, unused, MPIU_SCALAR);
-  const std::string failure = attempt([&] { engine_->solve(b, x); });
-  MPI_Gatherv(MPI_IN_PLACE, 0, MPIU_SCALAR, x, row_count_.data(), first_row_.data(), MPIU_SCALAR, 0,
-              s.comm);
+  scatter(b_.data(), first_row_, row_count_, unused, MPIU_SCALAR);
+  const std::string failure = attempt([&] { engine_->solve(b_.data(), x_.data()); });
+  MPI_Gatherv(MPI_IN_PLACE, 0, MPIU_SCALAR, x_.data(), row_count_.data(), first_row_.data(),
+              MPIU_SCALAR, 0, s.comm);
+  for (std::size_t r = 0; r < x_.size(); ++r) x[old_of_new_[r]] = x_[r];
   agree(failure);
 }
 

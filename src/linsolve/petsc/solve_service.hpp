@@ -40,8 +40,8 @@ class SharedSolver {
   SharedSolver& operator=(const SharedSolver&) = delete;
 
   /// Whole-matrix CSR (row_ptr of n + 1, sorted global col), near_null n x null_count
-  /// column-major (orthonormal). The rows are cut in consecutive blocks, at node boundaries when
-  /// block_size > 1, one block per rank.
+  /// column-major (orthonormal). The rows are cut among the ranks by PETSc's partitioner, whole
+  /// nodes of block_size unknowns at a time.
   void set_pattern(PetscInt n, const std::vector<PetscInt>& row_ptr,
                    const std::vector<PetscInt>& col, const std::vector<PetscScalar>& near_null,
                    int null_count, int block_size);
@@ -53,8 +53,12 @@ class SharedSolver {
   int id_;
   std::string who_;
   std::unique_ptr<KspEngine> engine_;
-  std::vector<int> first_row_;  ///< rank r owns rows [first_row_[r], first_row_[r+1])
+  // The rows renumbered so that each rank's part is a block (linsolve/petsc/row_partition.hpp):
+  // new row i is the caller's row old_of_new_[i]; new CSR slot k takes the caller's slot_of_[k].
+  std::vector<PetscInt> old_of_new_, slot_of_;
+  std::vector<int> first_row_;  ///< rank r owns new rows [first_row_[r], first_row_[r + 1])
   std::vector<int> row_count_, nnz_count_, nnz_first_;  ///< per rank
+  std::vector<PetscScalar> values_, b_, x_;             ///< renumbered, sized once per pattern
 };
 
 }  // namespace hygear::linsolve::petsc
