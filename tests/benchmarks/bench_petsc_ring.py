@@ -15,14 +15,20 @@ node hexahedra with incompatible modes), meshed finer to about --dofs unknowns e
              nodes fixed, a radial load on a flank), its *STATIC solve with its default solver
              (SPOOLES in Debian's ccx): the peer's cost of one assembly + factorisation + solve.
 
-Per run: wall time, peak memory (/usr/bin/time), and PETSc's phases from -log_view (symbolic and
-numeric factorisation, KSP solve, PC set-up; "rest" = wall - PETSc's phases: reading, assembly,
-output). Every configuration runs --repeat times in interleaved rounds; median and range printed.
-np = 1 only: a single HyGear run is not distributed over MPI ranks yet (doc/petsc.md). Run with
-OMP_NUM_THREADS=1 (set here). Not part of ctest; meshes are made in a temporary folder.
+  modal      the lowest --modes modes by shift-invert (Spectra's Lanczos on rank 0, its solves by
+             CHOLMOD or by PETSc + MUMPS);
+
+Per run: wall time, peak memory (/usr/bin/time: the largest process, and all ranks together),
+and PETSc's phases from -log_view (symbolic and numeric factorisation, KSP solve, PC set-up;
+the slowest rank's; "rest" = wall - PETSc's phases: reading, assembly, output). Every PETSc
+configuration runs on each of --ranks (np = 1 without mpirun; np > 1 under `mpirun --bind-to
+core`, the run's solves shared among the ranks, doc/petsc.md). Every configuration runs
+--repeat times in interleaved rounds; median and range printed. OMP_NUM_THREADS=1 (set here).
+Not part of ctest; meshes are made in a temporary folder.
 
 usage: bench_petsc_ring.py [--hygear build/bin/hygear] [--dofs 1e5,3e5] [--amg-dofs 1e6]
-                           [--repeat 3] [--steps 200] [--no-calculix] [--only static,...]
+                           [--repeat 3] [--steps 200] [--ranks 1,2] [--modes 20]
+                           [--no-calculix] [--only static,modal,transient,amg,calculix]
                            [--static-solvers cholmod,petsc-mumps-lu,...]
 """
 import argparse
@@ -75,18 +81,37 @@ def log_view_phases(text):
     return times
 
 
-def run(cmd, env_extra=None):
+def mpirun(ranks):
+    """mpirun for `ranks` ranks, one per core (refused when ranks > cores: that is not scaling)."""
+    m = ["mpirun", "-np", str(ranks), "--bind-to", "core"]
+    if os.geteuid() == 0:
+        m.append("--allow-run-as-root")
+    return m
+
+
+def run(cmd, env_extra=None, ranks=0):
+    """Runs cmd (under mpirun with `ranks` ranks when ranks > 0); wall time, peak resident memory
+    of the largest process and of all of them together [MB], and the output."""
     env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1")
     env.update(env_extra or {})
-    with tempfile.NamedTemporaryFile("r", suffix=".time") as tf:
+    folder = tempfile.mkdtemp(prefix="bench-time-")
+    try:
+        stamp = os.path.join(folder, "peak")
+        if ranks > 0:  # every rank measured on its own
+            full = mpirun(ranks) + ["sh", "-c", 'exec /usr/bin/time -f %M -o "$0.$OMPI_COMM_WORLD_RANK" "$@"',
+                                    stamp] + cmd
+        else:
+            full = ["/usr/bin/time", "-f", "%M", "-o", stamp + ".0"] + cmd
         start = time.perf_counter()
-        p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", tf.name] + cmd, env=env,
-                           capture_output=True, text=True)
+        p = subprocess.run(full, env=env, capture_output=True, text=True)
         wall = time.perf_counter() - start
-        peak_mb = float(open(tf.name).read().split()[-1]) / 1024
+        peaks = [float(open(os.path.join(folder, f)).read().split()[-1]) / 1024
+                 for f in os.listdir(folder)]
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
     if p.returncode != 0:
-        sys.exit("failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), p.stderr[-2000:]))
-    return wall, peak_mb, p.stdout + p.stderr
+        sys.exit("failed (%d): %s\n%s" % (p.returncode, " ".join(full), p.stderr[-2000:]))
+    return wall, (max(peaks), sum(peaks)), p.stdout + p.stderr
 
 
 STATIC_SOLVERS = {
@@ -100,9 +125,11 @@ STATIC_SOLVERS = {
 def hygear_cmd(hygear, command, mesh, out, solver, options, extra):
     cmd = [hygear, command, CASE, "--ring", "fe", "-q", "-o", out,
            "--set", "flexible_rings.0.rim=solid", "--set", "flexible_rings.0.mesh_3d=" + mesh]
-    key = "analyses.static.solver" if command == "static" else None
-    if key:
-        cmd += ["--set", key + "=" + solver, "--set", "analyses.static.revolution_steps=0"]
+    if command == "static":
+        cmd += ["--set", "analyses.static.solver=" + solver, "--set",
+                "analyses.static.revolution_steps=0"]
+    elif command == "modal":
+        cmd += ["--set", "analyses.modal.solver=" + solver]
     else:
         cmd += ["--solver", solver]
     if options:
@@ -112,13 +139,16 @@ def hygear_cmd(hygear, command, mesh, out, solver, options, extra):
 
 def summarise(label, rows):
     walls = [r[0] for r in rows]
-    mems = [r[1] for r in rows]
+    mems = [r[1][0] for r in rows]
+    totals = [r[1][1] for r in rows]
     phases = {}
     for r in rows:
         for k, (count, t) in r[2].items():
             phases.setdefault(k, []).append((count, t))
     text = "  %-34s wall %8.2f s (%.2f-%.2f)  peak %7.0f MB" % (
         label, statistics.median(walls), min(walls), max(walls), max(mems))
+    if max(totals) > max(mems):
+        text += " (all ranks %.0f MB)" % max(totals)
     petsc_total = 0.0
     parts = []
     for k in ["MatLUFactorSym", "MatLUFactorNum", "MatCholFctrSym", "MatCholFctrNum", "PCSetUp",
@@ -178,6 +208,41 @@ def calculix_input(mesh, path):
     return len(tags) * 3, len(fixed)
 
 
+def configurations(solvers, ranks):
+    """(label, solver, PETSc options, ranks) for each serial solver and each PETSc one at each
+    rank count (0 = no mpirun, PETSc on one process)."""
+    out = []
+    for label in solvers:
+        solver, options = STATIC_SOLVERS[label]
+        if solver != "petsc":
+            out.append((label, solver, options, 0))
+            continue
+        for k in ranks:
+            out.append((label + (" np=%d" % k if k > 1 else " np=1"), solver, options,
+                        k if k > 1 else 0))
+    return out
+
+
+def measure(hygear, command, mesh, out, configs, repeat, extra_of, log_step=False):
+    rows = {c[0]: [] for c in configs}
+    per_step = {c[0]: [] for c in configs}
+    for _ in range(repeat):
+        for label, solver, options, ranks in configs:
+            opts = (options + " -log_view -ksp_converged_reason").strip()
+            cmd = hygear_cmd(hygear, command, mesh, out, solver,
+                             opts if solver == "petsc" else "", extra_of(solver))
+            if log_step:
+                cmd.remove("-q")  # its log line gives the time per step
+            wall, mem, text = run(cmd, ranks=ranks)
+            rows[label].append((wall, mem, log_view_phases(text)))
+            per_step[label].append(step_time(text))
+    for label, r in rows.items():
+        summarise(label, r)
+        if log_step:
+            st = per_step[label]
+            print("      per step %.0f us (%.0f-%.0f)" % (statistics.median(st), min(st), max(st)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--hygear", default=os.path.join(ROOT, "build", "bin", "hygear"))
@@ -185,64 +250,49 @@ def main():
     ap.add_argument("--amg-dofs", default="1e6", help="'' to skip")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--ranks", default="1,2", help="MPI rank counts for the PETSc runs")
+    ap.add_argument("--modes", type=int, default=20)
     ap.add_argument("--no-calculix", action="store_true")
-    ap.add_argument("--only", default="static,transient,amg,calculix")
+    ap.add_argument("--only", default="static,modal,transient,amg,calculix")
     ap.add_argument("--static-solvers", default=",".join(STATIC_SOLVERS),
                     help="comma list of " + ", ".join(STATIC_SOLVERS))
     a = ap.parse_args()
     only = set(a.only.split(","))
+    ranks = [int(k) for k in a.ranks.split(",") if k]
     hygear = os.path.abspath(a.hygear)
     folder = tempfile.mkdtemp(prefix="bench-petsc-ring-")
     try:
-        print("machine: %d cores; np = 1; OMP_NUM_THREADS=1; %d runs each, interleaved" %
-              (os.cpu_count(), a.repeat))
+        print("machine: %d cores; PETSc on np = %s ranks (mpirun --bind-to core for np > 1); "
+              "OMP_NUM_THREADS=1; %d runs each, interleaved" % (os.cpu_count(), a.ranks,
+                                                                a.repeat))
         sizes = [float(x) for x in a.dofs.split(",") if x]
         for dofs in sizes:
             mesh = make_mesh(folder, dofs)
             out = os.path.join(folder, "out")
-            # the model's size from a check
-            subprocess.run([hygear, "check", CASE, "--ring", "fe", "-q", "--set",
-                            "flexible_rings.0.rim=solid", "--set",
-                            "flexible_rings.0.mesh_3d=" + mesh], check=True,
-                           stdout=subprocess.DEVNULL)
             _, _, text = run(hygear_cmd(hygear, "static", mesh, out, "cholmod", "", []))
             model = json.load(open(os.path.join(out, "summary.json")))["model"]
             print("\n== 3-D rim, target %.0e DOFs: the gearbox has %d DOFs" % (dofs,
                                                                               model["dofs"]))
             if "static" in only:
                 print("static (one carrier angle, contact iterations included):")
-                rows = {k: [] for k in a.static_solvers.split(",")}
-                for _ in range(a.repeat):
-                    for label in rows:
-                        solver, options = STATIC_SOLVERS[label]
-                        opts = (options + " -log_view -ksp_converged_reason").strip()
-                        cmd = hygear_cmd(hygear, "static", mesh, out, solver,
-                                         opts if solver == "petsc" else "", [])
-                        wall, mem, text = run(cmd)
-                        rows[label].append((wall, mem, log_view_phases(text)))
-                for label, r in rows.items():
-                    summarise(label, r)
+                measure(hygear, "static", mesh, out,
+                        configurations(a.static_solvers.split(","), ranks), a.repeat,
+                        lambda solver: [])
+            if "modal" in only:
+                print("modal (%d modes, shift-invert: Spectra on rank 0, the solves by the "
+                      "solver):" % a.modes)
+                measure(hygear, "modal", mesh, out,
+                        configurations(["cholmod", "petsc-mumps-lu"], ranks), a.repeat,
+                        lambda solver: ["--set", "analyses.modal.method=shift-invert", "--set",
+                                        "analyses.modal.count=%d" % a.modes])
             if "transient" in only:
                 dt = 6.416e-05  # the case's step at 32 steps per mesh period
                 print("transient (%d steps, low-rank strategy):" % a.steps)
-                rows = {"cholmod": [], "petsc-mumps-lu": []}
-                per_step = {k: [] for k in rows}
-                for _ in range(a.repeat):
-                    for label in rows:
-                        solver = "cholmod" if label == "cholmod" else "petsc"
-                        extra = ["--duration", "%.9g" % (a.steps * dt), "--vtk-stride", "0",
-                                 "--skip", "0", "--set", "analyses.transient.quasi_static=off"]
-                        cmd = hygear_cmd(hygear, "transient", mesh, out, solver,
-                                         "-log_view" if solver == "petsc" else "", extra)
-                        cmd.remove("-q")  # its log line gives the time per step
-                        wall, mem, text = run(cmd)
-                        rows[label].append((wall, mem, log_view_phases(text)))
-                        per_step[label].append(step_time(text))
-                for label, r in rows.items():
-                    summarise(label, r)
-                    s = per_step[label]
-                    print("      per step %.0f us (%.0f-%.0f)" % (statistics.median(s), min(s),
-                                                                 max(s)))
+                measure(hygear, "transient", mesh, out,
+                        configurations(["cholmod", "petsc-mumps-lu"], ranks), a.repeat,
+                        lambda solver: ["--duration", "%.9g" % (a.steps * dt), "--vtk-stride",
+                                        "0", "--skip", "0", "--set",
+                                        "analyses.transient.quasi_static=off"], log_step=True)
             if "calculix" in only and not a.no_calculix and shutil.which("ccx"):
                 inp = os.path.join(folder, "rim.inp")
                 n, nfixed = calculix_input(mesh, inp)
@@ -261,17 +311,11 @@ def main():
             dofs = float(a.amg_dofs)
             mesh = make_mesh(folder, dofs)
             out = os.path.join(folder, "out")
-            rows = []
-            for _ in range(a.repeat):
-                solver, options = STATIC_SOLVERS["petsc-cg-gamg"]
-                cmd = hygear_cmd(hygear, "static", mesh, out, solver,
-                                 options + " -log_view -ksp_converged_reason", [])
-                wall, mem, text = run(cmd)
-                rows.append((wall, mem, log_view_phases(text)))
+            print("\n== 3-D rim, target %.0e DOFs, static, CG + GAMG:" % dofs, flush=True)
+            measure(hygear, "static", mesh, out, configurations(["petsc-cg-gamg"], ranks),
+                    a.repeat, lambda solver: [])
             model = json.load(open(os.path.join(out, "summary.json")))["model"]
-            print("\n== 3-D rim, target %.0e DOFs (%d DOFs), static, CG + GAMG:" %
-                  (dofs, model["dofs"]))
-            summarise("petsc-cg-gamg", rows)
+            print("  (the gearbox has %d DOFs)" % model["dofs"])
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 
