@@ -25,13 +25,6 @@ namespace hygear {
 
 namespace {
 
-struct TimeGrid {
-  double dt = 0, duration = 0;
-  long steps = 0;
-  int output_stride = 1;           ///< time-series row every n-th step
-  double fastest_mesh_period = 0;  ///< [s]; 0 when no mesh has a frequency
-};
-
 /// The largest number of time steps a run may take (about 10 h at 1.5 us per step, and the
 /// outputs of so many steps would fill a disk).
 constexpr double kMaxSteps = 5e7;
@@ -155,33 +148,46 @@ std::string largest_motion(const DofMap& dofs, const Vec& u) {
   return o.str();
 }
 
+// Failures before the loop name their phase: the first step has not started.
+NumericalError before_step_1(const char* phase, const NumericalError& e) {
+  return NumericalError(std::string("transient: ") + phase +
+                        " (t = 0 s, before step 1): " + e.what());
+}
+
 }  // namespace
 
-nlohmann::json run_transient_analysis(const GearSystem& system, const TransientSettings& s,
-                                      const std::string& out_dir) {
+TransientStart start_transient(const GearSystem& system, const TransientSettings& s) {
   const Model& model = system.model();
   if (!model.loads.input || !model.loads.output)
     throw InputError(model.source_file, 0, "loads",
                      "the transient analysis needs loads.input (body, torque, speed_rpm) and "
                      "loads.output (body)");
-  GearOperator op(system, {s.contact_loss, s.solver, s.strategy});
-  const TimeGrid grid = time_grid(system, op, s);
+  TransientStart start;
+  start.op = std::make_unique<GearOperator>(
+      system, GearOperatorOptions{s.contact_loss, s.solver, s.strategy});
+  start.grid = time_grid(system, *start.op, s);
+  try {
+    start.u0 = initial_displacement(system, *start.op, s, &start.static_state);
+  } catch (const NumericalError& e) {
+    throw before_step_1("the initial state, a static equilibrium", e);
+  }
+  start.parameters = IntegratorParameters::from_name(s.integrator, s.rho_inf);
+  start.newton.linear = !s.contact_loss;
+  return start;
+}
+
+nlohmann::json run_transient_analysis(const GearSystem& system, const TransientSettings& s,
+                                      const std::string& out_dir) {
+  const Model& model = system.model();
+  TransientStart start = start_transient(system, s);
+  GearOperator& op = *start.op;
+  const TimeGrid& grid = start.grid;
+  const StaticState& st = start.static_state;
+  const Vec& u0 = start.u0;
   const DofMap& dofs = system.dofs();
   const int n = dofs.size();
   const std::size_t nm = model.meshes.size();
 
-  // Failures before the loop name their phase: the first step has not started.
-  const auto before_step_1 = [](const char* phase, const NumericalError& e) {
-    return NumericalError(std::string("transient: ") + phase +
-                          " (t = 0 s, before step 1): " + e.what());
-  };
-  StaticState st;
-  Vec u0;
-  try {
-    u0 = initial_displacement(system, op, s, &st);
-  } catch (const NumericalError& e) {
-    throw before_step_1("the initial state, a static equilibrium", e);
-  }
   // Static mesh forces for the dynamic load factors (eq 28): each mesh's own, so that a planet
   // mesh's factor is dynamic only; the planet meshes' mesh load factor divides by their type's
   // mean instead (dynamics and load sharing together, as the paper's eq 28 did for them).
@@ -194,9 +200,7 @@ nlohmann::json run_transient_analysis(const GearSystem& system, const TransientS
       for (int m : *list) f_stage_mean[m] = sum / list->size();
     }
 
-  NewtonSettings newton;
-  newton.linear = !s.contact_loss;
-  GeneralizedAlpha integ(IntegratorParameters::from_name(s.integrator, s.rho_inf), newton);
+  GeneralizedAlpha integ(start.parameters, start.newton);
   try {
     integ.initialize(op, 0.0, u0, Vec::Zero(n));
   } catch (const NumericalError& e) {
