@@ -13,6 +13,7 @@
 #include "analyses/ring_reduction.hpp"
 #include "analyses/static_analysis.hpp"
 #include "analyses/transient_analysis.hpp"
+#include "analyses/ts_check.hpp"
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
 #include "core/log.hpp"
@@ -192,6 +193,46 @@ void print_dynamic(const nlohmann::json& d) {
                   printable(stage).c_str(), k.get<double>());
 }
 
+// One screen: what was compared, the largest differences and the timings.
+void print_ts_check(const nlohmann::json& j) {
+  auto v = [](const nlohmann::json& x) { return x.is_null() ? NAN : x.get<double>(); };
+  auto p = [](const nlohmann::json& x, const char* key) { return x[key].get<double>(); };
+  const auto& hp = j["hygear_parameters"];
+  const auto& pp = j["petsc_parameters"];
+  std::string radius;
+  if (!j["petsc_rho_inf"].is_null()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " with radius %.4g", j["petsc_rho_inf"].get<double>());
+    radius = buf;
+  }
+  std::printf("ts-check: HyGear's %s (rho_inf %.4g) against PETSc's TSALPHA2%s\n",
+              j["integrator"].get<std::string>().c_str(), p(j, "rho_inf"), radius.c_str());
+  std::printf("  %ld steps of %.6g s (%.6g s), %d DOFs, solver %s, contact loss %s\n",
+              j["steps"].get<long>(), p(j, "dt_s"), p(j, "duration_s"), j["dofs"].get<int>(),
+              j["solver"].get<std::string>().c_str(), j["contact_loss"].get<bool>() ? "on" : "off");
+  std::printf("  parameters   alpha_m    alpha_f    gamma      beta\n");
+  std::printf("    HyGear     %-10.6f %-10.6f %-10.6f %-10.6f (alpha: weights of step n)\n",
+              p(hp, "alpha_m"), p(hp, "alpha_f"), p(hp, "gamma"), p(hp, "beta"));
+  std::printf("    TSALPHA2   %-10.6f %-10.6f %-10.6f %-10.6f (alpha: weights of step n+1)\n",
+              p(pp, "alpha_m"), p(pp, "alpha_f"), p(pp, "gamma"), p(pp, "beta"));
+  std::printf("  initial acceleration: %s\n",
+              j["initial_acceleration"] == "petsc"
+                  ? "TSALPHA2's own (backward differences of two backward-Euler half steps)"
+                  : "HyGear's M a0 = -F(u0, v0, 0), given to TSALPHA2's start-up");
+  const auto& at = j["max_difference_step"];
+  std::printf("  largest relative difference (max-norm over the largest HyGear |x| so far):\n");
+  std::printf("    u %.3e (step %ld)  v %.3e (step %ld)  a %.3e (step %ld)  tolerance %.3g\n",
+              v(j["max_relative_difference_u"]), at["u"].get<long>(),
+              v(j["max_relative_difference_v"]), at["v"].get<long>(),
+              v(j["max_relative_difference_a"]), at["a"].get<long>(), p(j, "tolerance"));
+  std::printf(
+      "  time: HyGear %.3f s (%ld Newton iterations), TSALPHA2 %.3f s (%ld SNES iterations; "
+      "PETSc's start and set-up %.3f s more)\n",
+      p(j, "hygear_s"), j["hygear_newton_iterations"].get<long>(), p(j, "petsc_ts_s"),
+      j["petsc_snes_iterations"].get<long>(), p(j, "petsc_setup_s"));
+  std::printf("  %s\n", j["passed"].get<bool>() ? "agree within the tolerance" : "DIFFER");
+}
+
 // The case's transient settings with the command-line options applied; each value set on the
 // command line is named by its option in later errors (e.g. a time grid with too many steps).
 TransientSettings with_command_line(TransientSettings ts, const TransientOptions& to) {
@@ -233,7 +274,9 @@ int execute(Command command, const CommonOptions& opt) {
     return 0;
   }
   const std::string dir =
-      prepare_output(opt, model.name + (command == Command::Campbell ? "-campbell" : ""));
+      prepare_output(opt, model.name + (command == Command::Campbell  ? "-campbell"
+                                        : command == Command::TsCheck ? "-ts-check"
+                                                                      : ""));
   nlohmann::json summary = {{"case", model.name},
                             {"case_file", c.file},
                             {"overrides", opt.overrides},
@@ -264,6 +307,25 @@ int execute(Command command, const CommonOptions& opt) {
     output::write_json_atomic(dir + "/summary.json", summary);
     std::printf("results in %s (summary.json, campbell.csv, campbell_crossings.csv%s)\n",
                 dir.c_str(), summary.contains("interference") ? ", interference.csv" : "");
+    return 0;
+  }
+  if (command == Command::TsCheck) {
+    TransientSettings ts = with_command_line(c.analyses.transient, opt.transient);
+    ts.skip = 0;  // no statistics: the case's start-up share does not apply
+    TsCheckOptions tc;
+    tc.tolerance = opt.ts_tolerance;
+    tc.petsc_rho_inf = opt.ts_rho_inf;
+    tc.petsc_startup = opt.ts_petsc_startup;
+    log::info("ts-check ...");
+    TsCheckResult r = run_ts_check(system, ts, tc, dir);
+    print_ts_check(r.summary);
+    // summary.json means a passed check; ts_check.csv shows where a failed one differs.
+    if (!r.failure.empty())
+      throw NumericalError(r.failure + " (per step: " + dir + "/ts_check.csv)");
+    summary["ts_check"] = std::move(r.summary);
+    summary["interrupted"] = false;
+    output::write_json_atomic(dir + "/summary.json", summary);
+    std::printf("results in %s (summary.json, ts_check.csv)\n", dir.c_str());
     return 0;
   }
   AnalysisChoice run{c.analyses.statics.requested, c.analyses.modal.requested,

@@ -41,9 +41,13 @@ struct CommonOptions {
   TransientOptions transient;
   SweepOptions sweep;
   std::string speed_rpm;  ///< campbell: START:STOP:COUNT; empty = 0 to 1.25 x the case's speed
+  /// ts-check: the largest relative difference accepted, TSALPHA2's own spectral radius (< 0:
+  /// the case's integrator), TSALPHA2's own start-up instead of HyGear's a0.
+  double ts_tolerance = 1e-8, ts_rho_inf = -1;
+  bool ts_petsc_startup = false;
 };
 
-enum class Command { Check, Static, Modal, Transient, Run, Export, Sweep, Campbell };
+enum class Command { Check, Static, Modal, Transient, Run, Export, Sweep, Campbell, TsCheck };
 
 int run_command(Command command, const CommonOptions& options);
 

@@ -34,11 +34,12 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"rigid", "fe"}));
     sub->add_flag("-q,--quiet", opt.quiet, "no progress messages on stderr");
     if (writes)
-      sub->add_option("-o,--output", opt.out_dir,
-                      cmd == Command::Sweep ? "output folder (default results/<case name>-sweep)"
-                      : cmd == Command::Campbell
-                          ? "output folder (default results/<case name>-campbell)"
-                          : "output folder (default results/<case name>)");
+      sub->add_option(
+          "-o,--output", opt.out_dir,
+          cmd == Command::Sweep      ? "output folder (default results/<case name>-sweep)"
+          : cmd == Command::Campbell ? "output folder (default results/<case name>-campbell)"
+          : cmd == Command::TsCheck  ? "output folder (default results/<case name>-ts-check)"
+                                     : "output folder (default results/<case name>)");
     if (writes && cmd != Command::Export)  // every command that solves
       sub->add_option("--petsc-options", opt.transient.petsc_options,
                       "PETSc options for the petsc solver (--solver petsc, or a case's "
@@ -163,6 +164,26 @@ int main(int argc, char** argv) {
   campbell->add_option("--speed-rpm", opt.speed_rpm,
                        "input speeds START:STOP:COUNT [rpm], both ends included (default "
                        "0 to 1.25 x the case's speed, 126 points)");
+  CLI::App* ts_check =
+      add("ts-check",
+          "cross-check of HyGear's time integrator against PETSc's TSALPHA2 on the transient's "
+          "model: N steps of dt each, per-step differences of u, v, a (PETSc builds; "
+          "doc/petsc.md)",
+          Command::TsCheck, true);
+  add_transient_options(ts_check);
+  ts_check
+      ->add_option("--tolerance", opt.ts_tolerance,
+                   "largest relative difference of u, v and a accepted (default 1e-8); above it "
+                   "exit 3 naming the step")
+      ->check(finite_positive);
+  ts_check
+      ->add_option("--ts-rho-inf", opt.ts_rho_inf,
+                   "give TSALPHA2 this spectral radius (TSAlpha2SetRadius) instead of the case's "
+                   "integrator (to see the check fail); the same as -ts_alpha_radius")
+      ->check(CLI::Range(0.0, 1.0));
+  ts_check->add_flag("--ts-petsc-startup", opt.ts_petsc_startup,
+                     "let TSALPHA2 estimate the initial acceleration itself (two backward-Euler "
+                     "half steps) instead of starting from HyGear's consistent a0");
   // An unknown first word is named (CLI11 would only say that a subcommand is required).
   if (argc > 1 && argv[1][0] != '-') {
     std::vector<std::string> names;
