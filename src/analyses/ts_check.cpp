@@ -19,14 +19,20 @@
 
 namespace hygear {
 
+void require_ts_check_build() {
+  if (!HYGEAR_HAVE_PETSC)
+    throw InputError("command line", 0, "ts-check",
+                     "ts-check compares HyGear's integrator with PETSc's TSALPHA2, and this build "
+                     "has no PETSc (HYGEAR_WITH_PETSC=OFF): install PETSc "
+                     "(scripts/install-deps.sh) and configure with -DHYGEAR_WITH_PETSC=ON");
+}
+
 #if !HYGEAR_HAVE_PETSC
 
 TsCheckResult run_ts_check(const GearSystem&, const TransientSettings&, const TsCheckOptions&,
                            const std::string&) {
-  throw InputError("command line", 0, "ts-check",
-                   "ts-check compares HyGear's integrator with PETSc's TSALPHA2, and this build "
-                   "has no PETSc (HYGEAR_WITH_PETSC=OFF): install PETSc (scripts/install-deps.sh) "
-                   "and configure with -DHYGEAR_WITH_PETSC=ON");
+  require_ts_check_build();
+  return {};
 }
 
 #else

@@ -29,6 +29,10 @@ struct TsCheckResult {
   std::string failure;
 };
 
+/// Throws InputError naming HYGEAR_WITH_PETSC in a build without PETSc (before anything is
+/// read or written); returns otherwise.
+void require_ts_check_build();
+
 /// Throws InputError (no PETSc, bad settings), NumericalError when either integrator fails.
 TsCheckResult run_ts_check(const GearSystem& system, const TransientSettings& settings,
                            const TsCheckOptions& options, const std::string& out_dir);

@@ -257,6 +257,7 @@ TransientSettings with_command_line(TransientSettings ts, const TransientOptions
 
 int execute(Command command, const CommonOptions& opt) {
   log::set_quiet(opt.quiet);
+  if (command == Command::TsCheck) require_ts_check_build();   // before any output folder
   if (command != Command::Check) install_interrupt_handler();  // SIGINT, SIGTERM, SIGHUP
   if (!opt.out_dir.empty() && command != Command::Check) {
     std::error_code ec;  // a stale summary must not outlive a run that fails while reading

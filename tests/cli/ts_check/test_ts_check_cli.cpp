@@ -1,8 +1,8 @@
 // `hygear ts-check` (doc/petsc.md): HyGear's GeneralizedAlpha and PETSc's TSALPHA2 on the
 // transient's own model agree to round-off on the lumped gearbox and with its FE ring, for the
-// Newmark, HHT and generalized-alpha parameters; TSALPHA2 given another spectral radius, or
-// left to its own start-up acceleration, differs and is exit 3 naming the step. Without PETSc
-// the subcommand is refused, naming the build option.
+// Newmark, HHT and generalized-alpha parameters and through contact loss; TSALPHA2 given another
+// spectral radius, or left to its own start-up acceleration, differs and is exit 3 naming the step.
+// Without PETSc the subcommand is refused, naming the build option.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -81,6 +81,21 @@ TEST_CASE("ts-check: TSALPHA2 equals HyGear's integrator with the FE ring",
     CHECK(j[std::string("max_relative_difference_") + q].get<double>() < 1e-10);
 }
 
+TEST_CASE("ts-check: TSALPHA2 equals HyGear's integrator through contact loss",
+          "[cli][ts_check][petsc]") {
+  TempDir dir;
+  // At 1 % of the rated torque the planet-3 and h3-h4 meshes separate for 30 to 50 % of the
+  // steps: Newton iterates on the contact state in both integrators (HyGear 167 iterations for
+  // 156 steps, SNES 234). Measured: 8e-14 (u), 3e-13 (v), 8e-13 (a).
+  const nlohmann::json j = passed_check(
+      dir, "contact",
+      {"--duration", "0.01", "--tolerance", "1e-10", "--set", "loads.input.torque=1e4"});
+  CHECK(j["contact_loss"] == true);
+  CHECK(j["hygear_newton_iterations"].get<long>() > j["steps"].get<long>());
+  for (const char* q : {"u", "v", "a"})
+    CHECK(j[std::string("max_relative_difference_") + q].get<double>() < 1e-10);
+}
+
 TEST_CASE("ts-check: another spectral radius for TSALPHA2 is exit 3 naming the step",
           "[cli][ts_check][petsc]") {
   TempDir dir;
@@ -120,5 +135,6 @@ TEST_CASE("ts-check: without PETSc the subcommand is refused naming HYGEAR_WITH_
   INFO(r.command << "\n" << r.out << r.err);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("HYGEAR_WITH_PETSC"));
+  CHECK_FALSE(fs::exists(dir / "none"));
 }
 #endif
