@@ -14,9 +14,11 @@
 // rho), alpha_f = 1/(1 + rho): 1 minus Chung & Hulbert's eq. (25).
 //
 // Start-up: TSALPHA2 does not solve M a0 = -F(u0, v0, t0). On its first step (TSAlpha_Restart
-// in PETSc's src/ts/impls/implicit/alpha/alpha2.c) it takes two backward-Euler steps of h/2
-// (parameters (1, 1, 1, 1/2), A0 = 0) and sets a0 = (-3 V0 + 4 V1 - V2) / (h/2), a backward
-// difference with an O(h^2) error. With a given a0 (PetscAlpha2Settings::given_initial_
+// in PETSc's src/ts/impls/implicit/alpha/alpha2.c) it takes two implicit steps of h/2 with the
+// parameters (1, 1, 1, 1/2) and A0 = 0 (V_{k+1} = V_k + (h/2) A_{k+1}) and sets a0 = (-3 V0 +
+// 4 V1 - V2) / (h/2). That one-sided difference of spacing h/2 is divided by h/2, not by
+// 2 (h/2): it tends to 2 M^-1 (-F) as h -> 0 (PETSc 3.18.5; tests/unit/integrators/
+// test_petsc_alpha2.cpp measures it). With a given a0 (PetscAlpha2Settings::given_initial_
 // acceleration) the two start-up solves are given the residual A - a0/2 instead (identity
 // Jacobian), so that V1 = V0 + h a0/4, V2 = V0 + h a0/2 and the difference returns a0 to
 // round-off: both integrators then start from the same (u0, v0, a0).
