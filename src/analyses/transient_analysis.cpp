@@ -156,6 +156,10 @@ NumericalError before_step_1(const char* phase, const NumericalError& e) {
 
 }  // namespace
 
+GearOperatorOptions transient_operator_options(const TransientSettings& s) {
+  return {s.contact_loss, s.solver, s.strategy};
+}
+
 TransientStart start_transient(const GearSystem& system, const TransientSettings& s) {
   const Model& model = system.model();
   if (!model.loads.input || !model.loads.output)
@@ -163,8 +167,7 @@ TransientStart start_transient(const GearSystem& system, const TransientSettings
                      "the transient analysis needs loads.input (body, torque, speed_rpm) and "
                      "loads.output (body)");
   TransientStart start;
-  start.op = std::make_unique<GearOperator>(
-      system, GearOperatorOptions{s.contact_loss, s.solver, s.strategy});
+  start.op = std::make_unique<GearOperator>(system, transient_operator_options(s));
   start.grid = time_grid(system, *start.op, s);
   try {
     start.u0 = initial_displacement(system, *start.op, s, &start.static_state);

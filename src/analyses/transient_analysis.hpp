@@ -36,6 +36,9 @@ struct TransientStart {
   NewtonSettings newton;
 };
 
+/// The transient's operator options (contact loss, solver, Newton-matrix strategy).
+GearOperatorOptions transient_operator_options(const TransientSettings& settings);
+
 /// Throws InputError for missing loads or a bad time grid, std::invalid_argument for an unknown
 /// integrator or rho_inf (IntegratorParameters::from_name), and
 /// NumericalError (naming the phase, before step 1) when the initial static equilibrium fails.

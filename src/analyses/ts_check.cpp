@@ -52,12 +52,6 @@ std::string ts_check_where(long step, double t) {
   return s.str();
 }
 
-/// HyGear's states of a run, step 0 (the initial state) to N.
-struct TsCheckTrajectory {
-  std::vector<Vec> u, v, a;
-  std::vector<double> t;
-};
-
 /// Per-quantity difference of two runs at one step: ||x_P - x_H||_inf over the largest
 /// ||x_H||_inf of HyGear's run up to that step (a running scale: a state passing through zero,
 /// e.g. v at rest, does not blow the relative difference up).
@@ -82,38 +76,29 @@ nlohmann::json ts_check_parameters(double alpha_m, double alpha_f, double gamma,
 TsCheckResult run_ts_check(const GearSystem& system, const TransientSettings& s,
                            const TsCheckOptions& options, const std::string& out_dir) {
   TransientStart start = start_transient(system, s);
-  GearOperator& op = *start.op;
   const long steps = start.grid.steps;
   const double h = start.grid.dt;
-  const int n = op.size();
+  const int n = start.op->size();
+  // Each integrator on its own copy of the operator (built alike), so that neither meets the
+  // other's factorisations in the operator's refactorisation policy: the timings stay each one's.
+  GearOperator& op_hygear = *start.op;
+  GearOperator op_petsc(system, transient_operator_options(s));
 
-  // HyGear: GeneralizedAlpha::step (no subdivision: TSALPHA2 has none to compare with).
-  TsCheckTrajectory ref;
-  ref.u.reserve(steps + 1), ref.v.reserve(steps + 1), ref.a.reserve(steps + 1);
-  ref.t.reserve(steps + 1);
-  log::info("ts-check: HyGear's generalized-alpha, " + std::to_string(steps) + " steps ...");
-  const TsCheckClock::time_point t_hygear = TsCheckClock::now();
+  // HyGear: GeneralizedAlpha::step (no subdivision: TSALPHA2 has none to compare with), one
+  // step each time TSALPHA2 has taken one, compared at once (no trajectory is stored).
   GeneralizedAlpha integ(start.parameters, start.newton);
-  long hygear_iterations = 0;
-  double t = 0;
-  long k = 0;
+  const TsCheckClock::time_point t_init = TsCheckClock::now();
   try {
-    integ.initialize(op, 0.0, start.u0, Vec::Zero(n));
-    ref.u.push_back(integ.u()), ref.v.push_back(integ.v()), ref.a.push_back(integ.a());
-    ref.t.push_back(0.0);
-    for (k = 1; k <= steps; ++k) {
-      hygear_iterations += integ.step(op, t, h).newton_iterations;
-      t += h;
-      ref.u.push_back(integ.u()), ref.v.push_back(integ.v()), ref.a.push_back(integ.a());
-      ref.t.push_back(t);
-    }
+    integ.initialize(op_hygear, 0.0, start.u0, Vec::Zero(n));
   } catch (const NumericalError& e) {
-    throw NumericalError("ts-check: HyGear's integrator at " + ts_check_where(k, t) + ": " +
-                         e.what());
+    throw NumericalError("ts-check: HyGear's initial acceleration: " + std::string(e.what()));
   }
-  const double hygear_s = ts_check_seconds(t_hygear);
+  const Vec a0 = integ.a();
+  long hygear_iterations = 0;
+  const double init_s = ts_check_seconds(t_init);
+  double hygear_s = init_s, observer_s = 0, t_hygear = 0;
+  std::string hygear_failure;
 
-  // PETSc's TSALPHA2 on the same operator and initial state, compared step by step.
   PetscAlpha2Settings ps;
   ps.parameters = start.parameters;
   ps.radius = options.petsc_rho_inf;
@@ -123,14 +108,25 @@ TsCheckResult run_ts_check(const GearSystem& system, const TransientSettings& s,
                            "relative_difference_a"});
   TsCheckMeasure du, dv, da;
   std::string failure;
-  double observer_s = 0;
   auto observe = [&](long step, double time, const Vec& u, const Vec& v, const Vec& a) {
     const TsCheckClock::time_point t_obs = TsCheckClock::now();
-    if (step < 0 || step > steps || std::abs(time - ref.t[step]) > 1e-9 * h)
+    if (step > 0) {
+      const TsCheckClock::time_point t_step = TsCheckClock::now();
+      try {
+        hygear_iterations += integ.step(op_hygear, t_hygear, h).newton_iterations;
+      } catch (const NumericalError& e) {
+        hygear_failure =
+            "ts-check: HyGear's integrator at " + ts_check_where(step, t_hygear) + ": " + e.what();
+        throw;
+      }
+      t_hygear += h;
+      hygear_s += ts_check_seconds(t_step);
+    }
+    if (std::abs(time - t_hygear) > 1e-9 * h)
       throw NumericalError("ts-check: TSALPHA2 reports " + ts_check_where(step, time) +
-                           ", off HyGear's grid of " + std::to_string(steps) + " steps");
-    const double d[3] = {du.add(step, ref.u[step], u), dv.add(step, ref.v[step], v),
-                         da.add(step, ref.a[step], a)};
+                           ", off HyGear's grid (t = " + std::to_string(t_hygear) + " s)");
+    const double d[3] = {du.add(step, integ.u(), u), dv.add(step, integ.v(), v),
+                         da.add(step, integ.a(), a)};
     table.row({double(step), time, d[0], d[1], d[2]});
     const char* names[3] = {"u", "v", "a"};
     for (int q = 0; q < 3 && failure.empty(); ++q)
@@ -144,13 +140,18 @@ TsCheckResult run_ts_check(const GearSystem& system, const TransientSettings& s,
       }
     observer_s += ts_check_seconds(t_obs);
   };
-  log::info("ts-check: PETSc's TSALPHA2 ...");
+  log::info("ts-check: HyGear's integrator and PETSc's TSALPHA2, " + std::to_string(steps) +
+            " steps ...");
   PetscAlpha2Report pr;
   try {
-    pr = run_petsc_alpha2(op, ps, 0.0, ref.u[0], ref.v[0], ref.a[0], h, steps, observe);
+    pr = run_petsc_alpha2(op_petsc, ps, 0.0, start.u0, Vec::Zero(n), a0, h, steps, observe);
   } catch (const std::invalid_argument& e) {
     throw InputError("command line", 0, "--petsc-options", e.what());
+  } catch (const NumericalError&) {
+    if (!hygear_failure.empty()) throw NumericalError(hygear_failure);
+    throw;
   }
+  // TSSolve's time holds the observer's calls: HyGear's steps and the comparison.
   const double petsc_s = pr.solve_s - observer_s;
   table.close();
   if (pr.steps != steps)
@@ -181,7 +182,7 @@ TsCheckResult run_ts_check(const GearSystem& system, const TransientSettings& s,
   j["hygear_s"] = hygear_s;
   j["petsc_ts_s"] = petsc_s;
   j["petsc_setup_s"] = pr.setup_s;
-  j["comparison_s"] = observer_s;
+  j["comparison_s"] = observer_s - (hygear_s - init_s);
   j["hygear_newton_iterations"] = hygear_iterations;
   j["petsc_snes_iterations"] = pr.newton_iterations;
   j["passed"] = failure.empty();

@@ -300,6 +300,13 @@ PetscAlpha2Report run_petsc_alpha2(SecondOrderOperator& op, const PetscAlpha2Set
   if (code != 0) {
     PetscReal t = 0;
     TSGetTime(ts, &t);
+    SNESConvergedReason snes_reason = SNES_CONVERGED_ITERATING;
+    PetscInt snes_its = 0;
+    if (SNESGetConvergedReason(snes, &snes_reason) == 0 && snes_reason < 0 &&
+        SNESGetIterationNumber(snes, &snes_its) == 0)  // Newton failed: say how
+      throw NumericalError(alpha2_where(done + 1, t) + ": SNES did not converge (" +
+                           SNESConvergedReasons[snes_reason] + " after " +
+                           std::to_string(snes_its) + " iterations)");
     ok(code, alpha2_where(done + 1, t).c_str());
   }
   TSConvergedReason reason = TS_CONVERGED_ITERATING;
