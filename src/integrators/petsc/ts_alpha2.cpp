@@ -47,7 +47,6 @@ struct Alpha2Context {
   Vec u_prev, v_prev, a_prev;
   double t_prev = 0;
   double a0_norm = 0;
-  long last_step = 0;
   double last_t = 0;
   std::exception_ptr error;
 };
@@ -144,7 +143,6 @@ PetscErrorCode alpha2_monitor(TS ts, PetscInt step, PetscReal t, ::Vec, void* ct
     HYGEAR_TS_TRY(TS2GetSolution(ts, &X, &V));
     HYGEAR_TS_TRY(read_vec(X, c.u, c.n));
     HYGEAR_TS_TRY(read_vec(V, c.v, c.n));
-    c.last_step = step;
     c.last_t = t;
     const bool given = c.settings->given_initial_acceleration;
     if (step == 0) {
@@ -324,3 +322,5 @@ PetscAlpha2Report run_petsc_alpha2(SecondOrderOperator& op, const PetscAlpha2Set
 }
 
 }  // namespace hygear
+
+#undef HYGEAR_TS_TRY  // unity builds: not beyond this file
