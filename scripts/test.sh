@@ -53,6 +53,9 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   # land mid-sweep, some under mpirun; the other sweep tests run the same code under them.
   slow+='|SIGTERM and SIGHUP stop a sweep|SIGTERM to a worker rank alone'
   slow+='|SIGTERM to mpirun stops a sweep|SIGTERM to rank 0 stops a sweep'
+  # The np = 1 and 2 equality of the FE-ring transient, statics and modes (10 runs, 40 s here):
+  # the shared solves' code runs under the sanitizers in the np = 2 error and signal tests.
+  slow+='|statics and modes are the serial solvers'
   # OpenMPI's start-up allocations (PETSc backend) are suppressed by name: tests/lsan.supp
   # (the tests that start MPI use the slow unwinder, tests/CMakeLists.txt).
   lsan_supp="$PWD/tests/lsan.supp"

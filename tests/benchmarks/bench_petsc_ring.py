@@ -51,21 +51,33 @@ PHASES = ["MatLUFactorSym", "MatLUFactorNum", "MatCholFctrSym", "MatCholFctrNum"
           "KSPSolve", "MatSolve"]
 
 
-def mesh_parameters(dofs):
-    """Element size and layers for about `dofs` unknowns (3 per node; 28 000 nodes at 0.03, 1
-    layer; a layer adds two node planes after the subdivision; nodes ~ 1 / size^2 in-plane)."""
-    layers = 1 if dofs <= 1.5e5 else (2 if dofs <= 5e5 else 3)
-    planes = 2 * layers + 1
-    size = 0.0275 * (84000 * planes / 3 / dofs) ** 0.5  # 0.03 gave 84 000 DOFs for 1e5
-    return size, layers
+def node_count(path):
+    """Nodes of a gmsh .msh 4 file (the $Nodes header's second number)."""
+    with open(path) as f:
+        for line in f:
+            if line.startswith("$Nodes"):
+                return int(next(f).split()[1])
+    raise ValueError("no $Nodes in " + path)
 
 
 def make_mesh(folder, dofs):
-    size, layers = mesh_parameters(dofs)
+    """A 3-D rim of about `dofs` unknowns (3 per node). The in-plane element size follows 1e5 at
+    0.0275 m; the in-plane node count does not grow as 1 / size^2 (the teeth fix part of it:
+    2 layers at 0.0188 m gave 189 000, not 3e5), so the layers over the face width are chosen
+    from a 1-layer mesh's count: a layer adds two node planes (the subdivision)."""
+    size = 0.0275 * min(1.0, (1e5 / dofs) ** 0.25)
     path = os.path.join(folder, "ring-%d.msh" % int(dofs))
-    subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "meshes", "make_ring_mesh.py")] +
-                   RING + ["--size", "%.5f" % size, "--layers", str(layers), "-o", path],
-                   check=True, stdout=subprocess.DEVNULL)
+
+    def mesh(layers):
+        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "meshes", "make_ring_mesh.py")] +
+                       RING + ["--size", "%.5f" % size, "--layers", str(layers), "-o", path],
+                       check=True, stdout=subprocess.DEVNULL)
+
+    mesh(1)
+    per_plane = node_count(path) / 3.0  # 1 layer: 3 node planes
+    layers = max(1, int(round((dofs / 3.0 / per_plane - 1) / 2)))
+    if layers > 1:
+        mesh(layers)
     return path
 
 

@@ -17,9 +17,12 @@ namespace hygear::test {
 
 class BackgroundCli {
  public:
-  /// Starts `hygear args...` with stdout and stderr appended to log_file.
-  BackgroundCli(const std::vector<std::string>& args, const std::string& log_file) {
-    std::vector<std::string> argv_text{HYGEAR_CLI};
+  /// Starts `launcher... hygear args...` (launcher: e.g. {"mpirun", "-np", "2"}, found on the
+  /// PATH; none by default) with stdout and stderr appended to log_file.
+  BackgroundCli(const std::vector<std::string>& args, const std::string& log_file,
+                const std::vector<std::string>& launcher = {}) {
+    std::vector<std::string> argv_text = launcher;
+    argv_text.push_back(HYGEAR_CLI);
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     pid_ = ::fork();
     if (pid_ < 0) throw std::runtime_error("fork failed");
@@ -29,7 +32,7 @@ class BackgroundCli {
       std::vector<char*> argv;
       for (std::string& a : argv_text) argv.push_back(a.data());
       argv.push_back(nullptr);
-      ::execv(argv[0], argv.data());
+      ::execvp(argv[0], argv.data());
       ::_exit(127);
     }
   }

@@ -1,5 +1,6 @@
 #include "linsolve/petsc/solve_service.hpp"
 
+#include <csignal>
 #include <map>
 #include <string>
 #include <vector>
@@ -102,6 +103,9 @@ void stop_service() {
 
 // The other ranks' side: the engines mirroring rank 0's solvers, driven by its operations.
 void serve() {
+  // mpirun and schedulers signal every rank (SIGINT, SIGTERM, SIGHUP): stopping is rank 0's to
+  // do, between steps with complete outputs, after which it releases the others (kExit).
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_IGN);
   const Service& s = service();
   std::map<long long, std::unique_ptr<KspEngine>> engines;
   std::vector<PetscInt> row_ptr, col;

@@ -22,6 +22,7 @@
 using namespace hygear_cli_test;
 using hygear::test::mpi_missing;
 using hygear::test::mpirun;
+using hygear::test::processes_with;
 
 namespace {
 
@@ -104,31 +105,6 @@ class BackgroundMpirun {
   pid_t pid_ = -1;
   int code_ = -1;
 };
-
-// The processes whose command line mentions text, and among them the sweep of MPI rank
-// `rank` (-1 if none).
-std::vector<int> processes_with(const std::string& text, int rank = 0, int* pid = nullptr) {
-  std::vector<int> pids;
-  if (pid) *pid = -1;
-  DIR* proc = ::opendir("/proc");
-  if (!proc) return pids;
-  while (dirent* e = ::readdir(proc)) {
-    if (e->d_name[0] < '0' || e->d_name[0] > '9') continue;
-    const std::string dir = std::string("/proc/") + e->d_name;
-    std::string cmd = read_text(dir + "/cmdline");
-    for (char& c : cmd)
-      if (c == '\0') c = ' ';
-    if (cmd.find(text) == std::string::npos) continue;
-    pids.push_back(std::stoi(e->d_name));
-    std::string env = read_text(dir + "/environ");
-    const std::string rank_variable = "OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + '\0';
-    if (pid && cmd.find(" sweep ") != std::string::npos &&
-        env.find(rank_variable) != std::string::npos)
-      *pid = pids.back();
-  }
-  ::closedir(proc);
-  return pids;
-}
 
 }  // namespace
 

@@ -4,12 +4,16 @@
 // `mpirun -np 1` and `-np 2` (the solves shared among the ranks) the transient, the statics and
 // the modes are the serial solvers' (issue 13, item 6).
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "cli/input_errors/cli_helpers.hpp"
+#include "support/background_cli.hpp"
 #include "support/mpirun.hpp"
 
 using namespace hygear_cli_test;
@@ -237,6 +241,42 @@ TEST_CASE("petsc on 2 MPI ranks: a Krylov solve that stops short is exit 3 namin
   CHECK_THAT(r.err, Catch::Contains("before step 1") && Catch::Contains("petsc") &&
                         Catch::Contains("DIVERGED_ITS"));
   CHECK_FALSE(fs::exists(dir / "few/summary.json"));
+}
+
+TEST_CASE("SIGTERM to a run whose solves are shared stops it like Ctrl-C on every rank",
+          "[cli][transient][petsc][mpi][integrity]") {
+  REQUIRE(hygear::test::mpi_missing().empty());
+  const int target = GENERATE(0, 1);  // 0: mpirun (which signals every rank), 1: rank 0 alone
+  TempDir dir;
+  const std::string out = dir / "out";
+  hygear::test::BackgroundCli run({"transient", kRingGearbox, "--ring", "fe", "-o", out, "-q",
+                                   "--duration", "100", "--vtk-stride", "0", "--solver", "petsc"},
+                                  dir / "log.txt", hygear::test::mpirun_words(2));
+  REQUIRE(run.wait_for_file(out + "/transient_time_series.csv.part", 60));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well inside the time loop
+  if (target == 0) {
+    run.signal(SIGTERM);
+  } else {  // as a scheduler might: the process of rank 0, which writes the outputs
+    int rank0 = -1;
+    hygear::test::processes_with(out + " ", 0, &rank0);
+    REQUIRE(rank0 > 0);
+    ::kill(rank0, SIGTERM);
+  }
+  const int rc = run.wait();
+  INFO("exit " << rc << "; " << read_text(dir / "log.txt"));
+  CHECK(rc != 0);
+  REQUIRE(fs::exists(out + "/summary.json"));  // rank 0 finished its outputs
+  const nlohmann::json j = nlohmann::json::parse(read_text(out + "/summary.json"));
+  CHECK(j["interrupted"].get<bool>());
+  const long steps = j["dynamic"]["steps"].get<long>();
+  CHECK(steps > 0);
+  // every row complete: the header's columns, the last line ended
+  const std::string table = read_text(out + "/transient_time_series.csv");
+  REQUIRE(table.size() > 1);
+  CHECK(table.back() == '\n');
+  const auto rows = csv_rows(table);
+  REQUIRE(rows.size() >= 3);  // header, the initial state, written steps
+  for (const auto& row : rows) CHECK(row.size() == rows[0].size());
 }
 
 TEST_CASE("2 MPI ranks without the petsc solver: rank 0 runs alone, says so, and writes once",
