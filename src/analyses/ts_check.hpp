@@ -3,8 +3,8 @@
 // model (the GearOperator and initial state of start_transient()), N fixed steps of h from the
 // consistent initial state (integrators/petsc/ts_alpha2.hpp, doc/petsc.md), in lockstep, each
 // on its own copy of the operator. Writes ts_check.csv (per step the relative differences of u,
-// v and a) and returns summary.json's "ts_check" object. Only in PETSc builds; without PETSc it throws InputError naming
-// HYGEAR_WITH_PETSC.
+// v and a) and returns summary.json's "ts_check" object. Only in PETSc builds; without PETSc it
+// throws InputError naming HYGEAR_WITH_PETSC.
 #include <nlohmann/json.hpp>
 #include <string>
 
