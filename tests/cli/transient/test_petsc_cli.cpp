@@ -252,8 +252,12 @@ TEST_CASE("SIGTERM to a run whose solves are shared stops it like Ctrl-C on ever
   hygear::test::BackgroundCli run({"transient", kRingGearbox, "--ring", "fe", "-o", out, "-q",
                                    "--duration", "100", "--vtk-stride", "0", "--solver", "petsc"},
                                   dir / "log.txt", hygear::test::mpirun_words(2));
-  REQUIRE(run.wait_for_file(out + "/transient_time_series.csv.part", 60));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // well inside the time loop
+  const std::string part = out + "/transient_time_series.csv.part";
+  REQUIRE(run.wait_for_file(part, 60));
+  // well inside the time loop: a few rows written (on a loaded machine that takes a while)
+  for (int i = 0; i < 6000 && line_count(read_text(part)) < 4; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  REQUIRE(line_count(read_text(part)) >= 4);
   if (target == 0) {
     run.signal(SIGTERM);
   } else {  // as a scheduler might: the process of rank 0, which writes the outputs
