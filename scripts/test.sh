@@ -56,6 +56,9 @@ if [[ "${HYGEAR_SKIP_SANITIZERS:-0}" != "1" ]]; then
   # The np = 1 and 2 equality of the FE-ring transient, statics and modes (10 runs, 40 s here):
   # the shared solves' code runs under the sanitizers in the np = 2 error and signal tests.
   slow+='|statics and modes are the serial solvers'
+  # Its signal test (100 s here: it waits for rows of a slow sanitized run) ran in the release
+  # pass; the serving ranks' loop runs here in the np = 2 error test.
+  slow+='|SIGTERM to a run whose solves are shared'
   # OpenMPI's start-up allocations (PETSc backend) are suppressed by name: tests/lsan.supp
   # (the tests that start MPI use the slow unwinder, tests/CMakeLists.txt).
   lsan_supp="$PWD/tests/lsan.supp"
