@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "linsolve/petsc/ksp_engine.hpp"
+#include "linsolve/petsc/petsc_context.hpp"
 #include "linsolve/petsc/solve_service.hpp"
 
 namespace hygear::linsolve {
